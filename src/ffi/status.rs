@@ -1,0 +1,85 @@
+//! Status codes returned by every `sg_*` function. `SG_OK` is 0; every error has its own code, grouped
+//! by stage in ranges of 20 (general 1-19, mesh 20-49, remesh 50-69, flatten 70-89, grid 90-109,
+//! frame 110-129, genome/optimize 130-149). A code, once published, is never reused or renumbered.
+
+/// Success.
+pub const SG_OK: i32 = 0;
+/// A required pointer argument was NULL.
+pub const SG_ERR_NULL_POINTER: i32 = 1;
+/// An argument is out of range (see `sg_last_error_message`).
+pub const SG_ERR_INVALID_ARGUMENT: i32 = 2;
+/// A coordinate or parameter is NaN or infinite.
+pub const SG_ERR_NON_FINITE: i32 = 3;
+/// A caller buffer is too small; query the count first.
+pub const SG_ERR_BUFFER_TOO_SMALL: i32 = 4;
+/// A Rust panic was caught at the boundary (a bug: please report it with the message).
+pub const SG_ERR_PANIC: i32 = 5;
+/// A struct's `struct_size` field is smaller than this library's oldest supported layout.
+pub const SG_ERR_STRUCT_SIZE: i32 = 6;
+/// A file could not be read or written.
+pub const SG_ERR_IO: i32 = 7;
+/// A text input (OBJ, OFF, JSON) is malformed.
+pub const SG_ERR_PARSE: i32 = 8;
+/// The output would exceed a size limit.
+pub const SG_ERR_TOO_LARGE: i32 = 9;
+/// An unknown name (surface, unit, section, material).
+pub const SG_ERR_UNKNOWN_NAME: i32 = 10;
+/// A string argument is not valid UTF-8.
+pub const SG_ERR_UTF8: i32 = 11;
+
+/// The mesh has no vertices or no faces.
+pub const SG_ERR_EMPTY_MESH: i32 = 20;
+/// A triangle index is out of range.
+pub const SG_ERR_INDEX_OUT_OF_RANGE: i32 = 21;
+/// A face has zero area or a repeated vertex.
+pub const SG_ERR_DEGENERATE_FACE: i32 = 22;
+/// Two faces share the same three vertices.
+pub const SG_ERR_DUPLICATE_FACE: i32 = 23;
+/// An edge is shared by more than two faces.
+pub const SG_ERR_NON_MANIFOLD_EDGE: i32 = 24;
+/// A vertex is a bow-tie.
+pub const SG_ERR_NON_MANIFOLD_VERTEX: i32 = 25;
+/// Neighbouring faces are oriented inconsistently.
+pub const SG_ERR_INCONSISTENT_ORIENTATION: i32 = 26;
+/// The mesh is closed; a roof needs a boundary.
+pub const SG_ERR_CLOSED_SURFACE: i32 = 27;
+/// The mesh has several connected components.
+pub const SG_ERR_MULTIPLE_COMPONENTS: i32 = 28;
+/// A vertex is used by no face.
+pub const SG_ERR_UNREFERENCED_VERTEX: i32 = 29;
+
+// ---- remesh (50-69) ----
+// ---- flatten (70-89) ----
+// ---- grid (90-109) ----
+// ---- frame (110-129) ----
+// ---- genome / optimize (130-149) ----
+
+/// The symbolic name of a status code, NUL-terminated (for `sg_status_name`).
+pub fn name(code: i32) -> &'static str {
+    match code {
+        SG_OK => "SG_OK\0",
+        SG_ERR_NULL_POINTER => "SG_ERR_NULL_POINTER\0",
+        SG_ERR_INVALID_ARGUMENT => "SG_ERR_INVALID_ARGUMENT\0",
+        SG_ERR_NON_FINITE => "SG_ERR_NON_FINITE\0",
+        SG_ERR_BUFFER_TOO_SMALL => "SG_ERR_BUFFER_TOO_SMALL\0",
+        SG_ERR_PANIC => "SG_ERR_PANIC\0",
+        SG_ERR_STRUCT_SIZE => "SG_ERR_STRUCT_SIZE\0",
+        SG_ERR_IO => "SG_ERR_IO\0",
+        SG_ERR_PARSE => "SG_ERR_PARSE\0",
+        SG_ERR_TOO_LARGE => "SG_ERR_TOO_LARGE\0",
+        SG_ERR_UNKNOWN_NAME => "SG_ERR_UNKNOWN_NAME\0",
+        SG_ERR_UTF8 => "SG_ERR_UTF8\0",
+        SG_ERR_EMPTY_MESH => "SG_ERR_EMPTY_MESH\0",
+        SG_ERR_INDEX_OUT_OF_RANGE => "SG_ERR_INDEX_OUT_OF_RANGE\0",
+        SG_ERR_DEGENERATE_FACE => "SG_ERR_DEGENERATE_FACE\0",
+        SG_ERR_DUPLICATE_FACE => "SG_ERR_DUPLICATE_FACE\0",
+        SG_ERR_NON_MANIFOLD_EDGE => "SG_ERR_NON_MANIFOLD_EDGE\0",
+        SG_ERR_NON_MANIFOLD_VERTEX => "SG_ERR_NON_MANIFOLD_VERTEX\0",
+        SG_ERR_INCONSISTENT_ORIENTATION => "SG_ERR_INCONSISTENT_ORIENTATION\0",
+        SG_ERR_CLOSED_SURFACE => "SG_ERR_CLOSED_SURFACE\0",
+        SG_ERR_MULTIPLE_COMPONENTS => "SG_ERR_MULTIPLE_COMPONENTS\0",
+        SG_ERR_UNREFERENCED_VERTEX => "SG_ERR_UNREFERENCED_VERTEX\0",
+        // [status names]
+        _ => "SG_UNKNOWN_STATUS\0",
+    }
+}

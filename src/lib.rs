@@ -1,0 +1,24 @@
+//! # shellgrid
+//!
+//! Structured triangular gridshells on free-form roof surfaces, after Li, Guo & Luo, *An Automated
+//! Triangular Mesh Partitioning Method for Surfaces Based on Multi-Objective Optimization*:
+//! remesh the roof (M1 -> M2), flatten it without folds (Mp), lay an equilateral lattice over the flat
+//! mesh (B1 -> B2 -> B3), map it back (R1), smooth it in stages (R2), score it (geometry and a
+//! space-frame analysis) and optimise its genes.
+//!
+//! Every stage is a module with one entry point, an options struct with documented units and a
+//! report. The C ABI lives in [`ffi`] and is the only place with `unsafe`.
+
+pub mod error;
+pub mod ffi;
+pub mod mesh;
+pub mod surfaces;
+// further pipeline stages (one module each) are declared below, in pipeline order
+// [stage modules]
+
+pub use error::{Error, Result};
+pub use mesh::{MeshInfo, Topology, TriMesh};
+// [stage re-exports]
+
+/// Crate version (from Cargo.toml).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
