@@ -4,11 +4,13 @@
 //! millimetres), triangles are `u32` vertex triples, counter-clockwise seen from the side the normal
 //! points to. Roofs are oriented with normals pointing up (+Z) by [`TriMesh::orient`].
 
+mod boundary;
 mod bvh;
 pub mod io;
 mod topology;
 mod validate;
 
+pub use boundary::{turning_angle_deg, BoundaryCurves, BoundaryHit, DEFAULT_FEATURE_ANGLE_DEG};
 pub use bvh::{closest_point_on_segment, closest_point_on_triangle, ClosestPoint, SegmentBvh, SegmentHit, TriangleBvh};
 pub use topology::{polygon_area_xy, Topology, NO_FACE};
 pub use validate::MeshInfo;
