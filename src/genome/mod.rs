@@ -1,0 +1,3 @@
+//! The gene interface (Octopus-style): genes with ranges in, objectives and constraints out.
+
+pub mod shape;
