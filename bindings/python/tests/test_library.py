@@ -1,0 +1,110 @@
+"""Loading the library, the ABI check, version and status names."""
+
+import os
+import re
+import subprocess
+
+import pytest
+
+import shellgrid
+from shellgrid import _native
+from conftest import run_python
+
+
+def test_version_matches_cargo_toml(repo_root):
+    cargo = (repo_root / "Cargo.toml").read_text()
+    expected = re.search(r'^version\s*=\s*"([^"]+)"', cargo, re.M).group(1)
+    assert shellgrid.version() == expected
+
+
+def test_abi_version_matches_header(repo_root):
+    header = (repo_root / "include" / "shellgrid.h").read_text()
+    expected = int(re.search(r"#define SG_ABI_VERSION (\d+)", header).group(1))
+    assert shellgrid.ABI_VERSION == expected
+    assert shellgrid.abi_version() == expected
+
+
+def test_status_names_match_header(repo_root):
+    header = (repo_root / "include" / "shellgrid.h").read_text()
+    codes = dict((name, int(v)) for name, v in re.findall(r"#define (SG_(?:OK|ERR_\w+)) (\d+)", header))
+    assert len(codes) > 10
+    for name, code in codes.items():
+        assert shellgrid.status_name(code) == name
+    assert shellgrid.status_name(999) == "SG_UNKNOWN_STATUS"
+
+
+def test_default_lookup_finds_the_repo_build(repo_root, monkeypatch):
+    monkeypatch.delenv("SHELLGRID_LIB", raising=False)
+    monkeypatch.delenv("CARGO_TARGET_DIR", raising=False)
+    assert os.path.samefile(_native.find_library(), repo_root / "target" / "release" / "libshellgrid.so")
+
+
+def test_env_var_takes_precedence(tmp_path, monkeypatch):
+    fake = tmp_path / "libother.so"
+    fake.write_bytes(b"")
+    monkeypatch.setenv("SHELLGRID_LIB", str(fake))
+    assert _native.find_library() == str(fake)
+
+
+def test_env_var_naming_a_missing_file_is_an_error(tmp_path, monkeypatch):
+    monkeypatch.setenv("SHELLGRID_LIB", str(tmp_path / "missing.so"))
+    with pytest.raises(shellgrid.LibraryLoadError, match="does not name an existing file"):
+        _native.find_library()
+
+
+def test_cargo_target_dir_is_searched_before_the_repo(tmp_path, monkeypatch):
+    (tmp_path / "release").mkdir()
+    lib = tmp_path / "release" / "libshellgrid.so"
+    lib.write_bytes(b"")
+    monkeypatch.delenv("SHELLGRID_LIB", raising=False)
+    monkeypatch.setenv("CARGO_TARGET_DIR", str(tmp_path))
+    assert _native.find_library() == str(lib)
+
+
+def test_unloadable_file_gives_a_load_error(tmp_path):
+    junk = tmp_path / "libshellgrid.so"
+    junk.write_bytes(b"not an ELF file")
+    with pytest.raises(shellgrid.LibraryLoadError, match="cannot load"):
+        _native.load(str(junk))
+
+
+def _fake_library(cc, tmp_path, source):
+    src = tmp_path / "fake.c"
+    src.write_text(source)
+    out = tmp_path / "libshellgrid.so"
+    subprocess.run([cc, "-shared", "-fPIC", str(src), "-o", str(out)], check=True)
+    return out
+
+
+def test_abi_mismatch_is_refused_at_load(cc, tmp_path):
+    fake = _fake_library(cc, tmp_path, "#include <stdint.h>\nuint32_t sg_abi_version(void) { return 999; }\n")
+    with pytest.raises(shellgrid.LibraryLoadError, match="ABI version 999, this binding needs 1"):
+        _native.load(str(fake))
+    # Through the public API in a fresh process: the first call fails, nothing else is called.
+    r = run_python("import shellgrid\ntry:\n    shellgrid.version()\nexcept shellgrid.LibraryLoadError as e:\n"
+                   "    print('refused:', e)\n", {"SHELLGRID_LIB": str(fake)})
+    assert r.returncode == 0, r.stderr
+    assert "refused:" in r.stdout and "999" in r.stdout
+
+
+def test_missing_function_is_reported_at_load(cc, tmp_path):
+    fake = _fake_library(cc, tmp_path, "#include <stdint.h>\nuint32_t sg_abi_version(void) { return 1; }\n")
+    with pytest.raises(shellgrid.LibraryLoadError, match="has no function sg_version"):
+        _native.load(str(fake))
+
+
+def test_error_carries_status_name_and_message():
+    with pytest.raises(shellgrid.ShellgridError) as e:
+        shellgrid.validate_mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 5]])
+    err = e.value
+    assert err.status == 21
+    assert err.name == "SG_ERR_INDEX_OUT_OF_RANGE"
+    assert "face 0 references vertex 5" in err.message
+    assert str(err).startswith("SG_ERR_INDEX_OUT_OF_RANGE (21): ")
+
+
+def test_error_survives_pickling():
+    import pickle
+
+    err = pickle.loads(pickle.dumps(shellgrid.ShellgridError(3, "SG_ERR_NON_FINITE", "vertex 1")))
+    assert (err.status, err.name, err.message) == (3, "SG_ERR_NON_FINITE", "vertex 1")
