@@ -1,0 +1,82 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using System.Reflection;
+using System.Runtime.InteropServices;
+using ShellGrid.Native;
+
+namespace ShellGrid.Tests
+{
+    /// <summary>Layout drift: every C# struct mirror has the C compiler's size and field offsets (bindings/layout/sg_layout.c).</summary>
+    public static class LayoutTests
+    {
+        static Dictionary<string, Dictionary<string, long>> CLayout()
+        {
+            var layout = new Dictionary<string, Dictionary<string, long>>();
+            foreach (string line in File.ReadAllLines(Program.Arg("layout")).Where(l => l.Length > 0))
+            {
+                string[] parts = line.Split(' ');
+                long value = long.Parse(parts[parts.Length - 1]);
+                string struct_, field;
+                if (parts.Length == 3 && parts[1] == "sizeof")
+                {
+                    struct_ = parts[0];
+                    field = "sizeof";
+                }
+                else
+                {
+                    struct_ = parts[0].Split('.')[0];
+                    field = parts[0].Split('.')[1];
+                }
+                if (!layout.ContainsKey(struct_))
+                {
+                    layout[struct_] = new Dictionary<string, long>();
+                }
+                layout[struct_][field] = value;
+            }
+            return layout;
+        }
+
+        static List<Type> Mirrors()
+        {
+            return typeof(SgMeshInfo).Assembly.GetTypes()
+                .Where(t => t.IsValueType && t.IsPublic && t.Namespace == "ShellGrid.Native" && t.Name.StartsWith("Sg"))
+                .ToList();
+        }
+
+        [Test]
+        public static void EveryCStructHasAMirrorAndBack()
+        {
+            var c = CLayout().Keys.OrderBy(k => k, StringComparer.Ordinal);
+            var cs = Mirrors().Select(t => t.Name).OrderBy(k => k, StringComparer.Ordinal);
+            Check.Equal(string.Join(",", c), string.Join(",", cs), "struct names");
+        }
+
+        [Test]
+        public static void SizesAndOffsetsMatchTheCCompiler()
+        {
+            var layout = CLayout();
+            foreach (Type t in Mirrors())
+            {
+                var c = layout[t.Name];
+                Check.Equal(c["sizeof"], (long)Marshal.SizeOf(t), t.Name + " size");
+                var fields = t.GetFields(BindingFlags.Public | BindingFlags.Instance);
+                Check.Equal(c.Count - 1, fields.Length, t.Name + " field count");
+                foreach (FieldInfo f in fields)
+                {
+                    Check.True(c.ContainsKey(f.Name), t.Name + "." + f.Name + " exists in C");
+                    Check.Equal(c[f.Name], (long)Marshal.OffsetOf(t, f.Name), t.Name + "." + f.Name + " offset");
+                }
+            }
+        }
+
+        [Test]
+        public static void LibraryDefaultsHaveOurSize()
+        {
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgMeshInfo)), NativeMethods.sg_mesh_info_default().struct_size, "SgMeshInfo");
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgBuiltinSurfaceInfo)),
+                NativeMethods.sg_builtin_surface_info_default().struct_size, "SgBuiltinSurfaceInfo");
+        }
+    }
+}
