@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds ShellGrid.Native and its test program with Mono's C# compiler and runs them against
-# target/release/libshellgrid.so (built first if missing). Installs Mono from Debian when mcs/mono are
+# target/release/libshellgrid.so (built first if missing; $CARGO_TARGET_DIR is honoured). Installs Mono from Debian when mcs/mono are
 # missing. The test program prints "N passed, N failed" and exits non-zero on any failure.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -16,8 +16,9 @@ fi
 if ! command -v "$cc" >/dev/null 2>&1; then
     apt-get install -y -qq gcc >/dev/null
 fi
-if [ ! -f "$repo/target/release/libshellgrid.so" ]; then
-    echo "bindings/csharp: target/release/libshellgrid.so is missing, running cargo build --release" >&2
+target="${CARGO_TARGET_DIR:-$repo/target}"
+if [ ! -f "$target/release/libshellgrid.so" ]; then
+    echo "bindings/csharp: $target/release/libshellgrid.so is missing, running cargo build --release" >&2
     (cd "$repo" && cargo build --release --lib)
 fi
 
@@ -39,6 +40,6 @@ mcs -nologo -target:library -unsafe -warnaserror+ -out:"$build/ShellGrid.Native.
 mcs -nologo -target:exe -warnaserror+ -r:"$build/ShellGrid.Native.dll" -r:System.Core.dll \
     -out:"$build/ShellGrid.Tests.exe" "$here"/ShellGrid.Tests/*.cs
 
-export LD_LIBRARY_PATH="$repo/target/release:$build/probe${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+export LD_LIBRARY_PATH="$target/release:$build/probe${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 mono --debug "$build/ShellGrid.Tests.exe" --repo "$repo" --layout "$build/layout.txt" \
     --fake-abi-dir "$build/fake-abi" --empty-dir "$build/empty" "$@"

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Runs the Python binding's tests against target/release/libshellgrid.so (built first if missing).
+# Runs the Python binding's tests against target/release/libshellgrid.so (built first if missing;
+# $CARGO_TARGET_DIR and $SHELLGRID_LIB are honoured).
 # Installs pytest and numpy with pip when they are not importable. Exits non-zero on any failure.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 python="${PYTHON:-python3}"
 
-if [ ! -f "$repo/target/release/libshellgrid.so" ] && [ -z "${SHELLGRID_LIB:-}" ]; then
-    echo "bindings/python: target/release/libshellgrid.so is missing, running cargo build --release" >&2
+target="${CARGO_TARGET_DIR:-$repo/target}"
+if [ ! -f "$target/release/libshellgrid.so" ] && [ -z "${SHELLGRID_LIB:-}" ]; then
+    echo "bindings/python: $target/release/libshellgrid.so is missing, running cargo build --release" >&2
     (cd "$repo" && cargo build --release --lib)
 fi
 if ! "$python" -c "import pytest, numpy" 2>/dev/null; then

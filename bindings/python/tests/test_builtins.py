@@ -164,4 +164,5 @@ def test_cli_writes_the_same_mesh(name, repo_root, tmp_path):
     xyz, tri, _ = shellgrid.builtin_surface(name)
     assert v.shape == xyz.shape and f.shape == tri.shape
     assert np.array_equal(f, tri)
-    assert np.allclose(v, xyz, rtol=1e-9, atol=1e-9 * np.abs(xyz).max())
+    # OBJ text may round coordinates: allow 1e-5 of the extent, far below any meshing difference.
+    assert np.allclose(v, xyz, rtol=1e-5, atol=1e-5 * np.ptp(xyz, axis=0).max())

@@ -1,5 +1,6 @@
 """Loading the library, the ABI check, version and status names."""
 
+import ctypes.util
 import os
 import re
 import subprocess
@@ -36,7 +37,11 @@ def test_status_names_match_header(repo_root):
 def test_default_lookup_finds_the_repo_build(repo_root, monkeypatch):
     monkeypatch.delenv("SHELLGRID_LIB", raising=False)
     monkeypatch.delenv("CARGO_TARGET_DIR", raising=False)
-    assert os.path.samefile(_native.find_library(), repo_root / "target" / "release" / "libshellgrid.so")
+    repo_build = repo_root / "target" / "release" / "libshellgrid.so"
+    if repo_build.exists():
+        assert os.path.samefile(_native.find_library(), repo_build)
+    else:  # built elsewhere: the system search path comes next
+        assert _native.find_library() in (ctypes.util.find_library("shellgrid"), "libshellgrid.so")
 
 
 def test_env_var_takes_precedence(tmp_path, monkeypatch):
