@@ -32,7 +32,16 @@ def main():
     strided[:, ::2] = xyz
     view = strided[:, ::2]
     tri64 = tri.astype(np.int64)
+    def overhead(points, faces):
+        """Everything validate_mesh does besides the C call: conversions, struct default, status check, result."""
+        a, b = _arrays.points_in(points), _arrays.indices_in(faces)
+        s = _native.checked_default("sg_mesh_info_default", SgMeshInfo)
+        _native.check(0)
+        return a, b, shellgrid.MeshInfo._from_c(s)
+
     rows = [
+        ("binding overhead, float64 + uint32 inputs", lambda: overhead(xyz, tri), 2000),
+        ("binding overhead, strided view + int64 (copies)", lambda: overhead(view, tri64), 2000),
         ("raw ctypes sg_mesh_validate (case-study)", lambda: raw(p.pointer, p.count, t.pointer, t.count, ctypes.byref(out)), 200),
         ("validate_mesh(xyz float64, tri uint32)", lambda: shellgrid.validate_mesh(xyz, tri), 200),
         ("validate_mesh(strided view, tri int64)", lambda: shellgrid.validate_mesh(view, tri64), 200),
