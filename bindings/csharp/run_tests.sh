@@ -14,7 +14,7 @@ if ! command -v mcs >/dev/null 2>&1 || ! command -v mono >/dev/null 2>&1; then
     apt-get install -y -qq mono-mcs mono-runtime >/dev/null
 fi
 if ! command -v "$cc" >/dev/null 2>&1; then
-    apt-get install -y -qq gcc >/dev/null
+    apt-get update -qq >/dev/null && apt-get install -y -qq gcc >/dev/null
 fi
 target="${CARGO_TARGET_DIR:-$repo/target}"
 if [ ! -f "$target/release/libshellgrid.so" ]; then

@@ -16,7 +16,7 @@ if ! "$python" -c "import pytest, numpy" 2>/dev/null; then
     "$python" -m pip install --quiet --disable-pip-version-check pytest numpy
 fi
 if ! command -v cc >/dev/null 2>&1 && [ -z "${CC:-}" ]; then
-    apt-get install -y -qq gcc >/dev/null
+    apt-get update -qq >/dev/null && apt-get install -y -qq gcc >/dev/null
 fi
 cd "$here"
 exec "$python" -m pytest -q -rs -p no:cacheprovider tests "$@"
