@@ -163,6 +163,96 @@ pub enum Error {
     // ---- flatten -------------------------------------------------------------------------------
     // ---- lattice / grid / smooth ---------------------------------------------------------------
     // ---- frame ---------------------------------------------------------------------------------
+    /// A member section has bad dimensions or constants.
+    #[error("bad section: {reason}; use positive sizes in mm such as H250x120x6x8, RHS200x100x8 or CHS168.3x8")]
+    FrameSection {
+        /// What is wrong.
+        reason: String,
+    },
+    /// A material constant is out of range.
+    #[error("bad material `{material}`: {reason}; need E > 0, G > 0, -1 < nu < 0.5, rho >= 0, fy > 0 (SI units)")]
+    FrameMaterial {
+        /// The material's name or text.
+        material: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A support point is too far from every boundary node of the grid.
+    #[error("support point {index} is {distance} model units from the nearest boundary node, beyond the tolerance {tolerance}; move it onto the grid's boundary or raise the tolerance")]
+    SupportOffGrid {
+        /// Index of the point in the list.
+        index: usize,
+        /// Distance to the nearest boundary node, model units.
+        distance: f64,
+        /// The tolerance, model units.
+        tolerance: f64,
+    },
+    /// Two support points snap to the same node.
+    #[error("support points {first} and {second} both snap to node {node}; give points further apart")]
+    SupportConflict {
+        /// First point.
+        first: usize,
+        /// Second point.
+        second: usize,
+        /// The shared node.
+        node: u32,
+    },
+    /// The supports leave a rigid-body motion free.
+    #[error("too few supports on connected part {component} of the frame: {reason}; add supports (at least three non-collinear hinged ones, or one fixed)")]
+    TooFewSupports {
+        /// Connected part (0 = the part with the first node).
+        component: usize,
+        /// What can move.
+        reason: String,
+    },
+    /// All supports lie on one line, so the frame can rotate about it.
+    #[error("the hinged supports at nodes {nodes:?} lie on one straight line: the frame can rotate about it; add a support off that line or fix them")]
+    CollinearSupports {
+        /// The supported nodes.
+        nodes: Vec<u32>,
+    },
+    /// The stiffness matrix is singular (a mechanism).
+    #[error("the frame is a mechanism at node {node}, DOF {dof} (0-2 translations, 3-5 rotations): {reason}")]
+    SingularFrame {
+        /// The node.
+        node: usize,
+        /// Its DOF 0..6.
+        dof: usize,
+        /// What was detected and how to fix it.
+        reason: String,
+    },
+    /// A load is bad.
+    #[error("bad load {index} in load case {case}: {reason}; loads must be finite and on existing nodes")]
+    FrameLoad {
+        /// Load case.
+        case: usize,
+        /// Load within the case.
+        index: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A member has zero length or a web vector along its axis.
+    #[error("member {member} is degenerate: {reason}")]
+    DegenerateMember {
+        /// The member.
+        member: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// An explicit frame model is inconsistent.
+    #[error("invalid frame model: {reason}")]
+    FrameModelInvalid {
+        /// What is wrong.
+        reason: String,
+    },
+    /// The buckling eigen-solver found no converged mode.
+    #[error("buckling: no mode converged after {steps} Lanczos steps ({requested} requested); ask for fewer modes or check the model")]
+    BucklingNotConverged {
+        /// Modes requested.
+        requested: usize,
+        /// Steps taken.
+        steps: usize,
+    },
     // ---- genome / optimize ---------------------------------------------------------------------
 }
 
@@ -193,6 +283,18 @@ impl Error {
             Error::ClosedSurface => SG_ERR_CLOSED_SURFACE,
             Error::MultipleComponents { .. } => SG_ERR_MULTIPLE_COMPONENTS,
             Error::UnreferencedVertex { .. } => SG_ERR_UNREFERENCED_VERTEX,
+            // frame
+            Error::FrameSection { .. } => SG_ERR_FRAME_SECTION,
+            Error::FrameMaterial { .. } => SG_ERR_FRAME_MATERIAL,
+            Error::SupportOffGrid { .. } => SG_ERR_SUPPORT_OFF_GRID,
+            Error::SupportConflict { .. } => SG_ERR_SUPPORT_CONFLICT,
+            Error::TooFewSupports { .. } => SG_ERR_TOO_FEW_SUPPORTS,
+            Error::CollinearSupports { .. } => SG_ERR_COLLINEAR_SUPPORTS,
+            Error::SingularFrame { .. } => SG_ERR_SINGULAR_FRAME,
+            Error::FrameLoad { .. } => SG_ERR_FRAME_LOAD,
+            Error::DegenerateMember { .. } => SG_ERR_DEGENERATE_MEMBER,
+            Error::FrameModelInvalid { .. } => SG_ERR_FRAME_MODEL,
+            Error::BucklingNotConverged { .. } => SG_ERR_BUCKLING_NOT_CONVERGED,
         }
     }
 }

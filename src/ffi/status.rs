@@ -52,6 +52,28 @@ pub const SG_ERR_UNREFERENCED_VERTEX: i32 = 29;
 // ---- flatten (70-89) ----
 // ---- grid (90-109) ----
 // ---- frame (110-129) ----
+/// A member section has bad dimensions or constants.
+pub const SG_ERR_FRAME_SECTION: i32 = 110;
+/// A material constant is out of range (E, G, nu, rho, fy).
+pub const SG_ERR_FRAME_MATERIAL: i32 = 111;
+/// A support point is farther than the tolerance from the grid boundary.
+pub const SG_ERR_SUPPORT_OFF_GRID: i32 = 112;
+/// Two support points snap to the same node.
+pub const SG_ERR_SUPPORT_CONFLICT: i32 = 113;
+/// The supports leave a rigid-body motion free.
+pub const SG_ERR_TOO_FEW_SUPPORTS: i32 = 114;
+/// All hinged supports lie on one line.
+pub const SG_ERR_COLLINEAR_SUPPORTS: i32 = 115;
+/// The frame stiffness matrix is singular (a mechanism).
+pub const SG_ERR_SINGULAR_FRAME: i32 = 116;
+/// A load is NaN, infinite or on a missing node.
+pub const SG_ERR_FRAME_LOAD: i32 = 117;
+/// A member has zero length or a web vector along its axis.
+pub const SG_ERR_DEGENERATE_MEMBER: i32 = 118;
+/// An explicit frame model is inconsistent.
+pub const SG_ERR_FRAME_MODEL: i32 = 119;
+/// The buckling eigen-solver found no converged mode.
+pub const SG_ERR_BUCKLING_NOT_CONVERGED: i32 = 120;
 // ---- genome / optimize (130-149) ----
 
 /// The symbolic name of a status code, NUL-terminated (for `sg_status_name`).
@@ -79,6 +101,18 @@ pub fn name(code: i32) -> &'static str {
         SG_ERR_CLOSED_SURFACE => "SG_ERR_CLOSED_SURFACE\0",
         SG_ERR_MULTIPLE_COMPONENTS => "SG_ERR_MULTIPLE_COMPONENTS\0",
         SG_ERR_UNREFERENCED_VERTEX => "SG_ERR_UNREFERENCED_VERTEX\0",
+        // frame
+        SG_ERR_FRAME_SECTION => "SG_ERR_FRAME_SECTION\0",
+        SG_ERR_FRAME_MATERIAL => "SG_ERR_FRAME_MATERIAL\0",
+        SG_ERR_SUPPORT_OFF_GRID => "SG_ERR_SUPPORT_OFF_GRID\0",
+        SG_ERR_SUPPORT_CONFLICT => "SG_ERR_SUPPORT_CONFLICT\0",
+        SG_ERR_TOO_FEW_SUPPORTS => "SG_ERR_TOO_FEW_SUPPORTS\0",
+        SG_ERR_COLLINEAR_SUPPORTS => "SG_ERR_COLLINEAR_SUPPORTS\0",
+        SG_ERR_SINGULAR_FRAME => "SG_ERR_SINGULAR_FRAME\0",
+        SG_ERR_FRAME_LOAD => "SG_ERR_FRAME_LOAD\0",
+        SG_ERR_DEGENERATE_MEMBER => "SG_ERR_DEGENERATE_MEMBER\0",
+        SG_ERR_FRAME_MODEL => "SG_ERR_FRAME_MODEL\0",
+        SG_ERR_BUCKLING_NOT_CONVERGED => "SG_ERR_BUCKLING_NOT_CONVERGED\0",
         // [status names]
         _ => "SG_UNKNOWN_STATUS\0",
     }

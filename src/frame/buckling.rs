@@ -1,0 +1,274 @@
+//! Linear buckling: the lowest positive load factors `lambda` of `(K + lambda Kg) phi = 0`, `Kg`
+//! from the static axial forces of one load case.
+//!
+//! Every beam member is subdivided into `subdivisions` elements (one cubic element per member
+//! over-estimates the Euler load by about 20 %, two bring it within 0.5 %). Pin-ended bars are
+//! not subdivided (their string stiffness is exact; an interior node would be a mechanism).
+//!
+//! The eigen-solver is Lanczos with full K-orthogonal reorthogonalisation on the operator
+//! `K^-1 (-Kg)`, which is self-adjoint in the K inner product: its largest positive eigenvalues
+//! `mu = 1 / lambda` are the wanted lowest positive buckling factors (Ericsson & Ruhe, *The spectral
+//! transformation Lanczos method*, Math. Comp. 35 (1980); here with shift 0). Every step costs one
+//! sparse Cholesky solve with the factor of K. Ritz pairs are accepted when the residual bound
+//! `beta_m |s_m| <= 1e-9 |mu|`.
+
+use super::assemble::{DofMap, Pattern, RESTRAINED};
+use super::element::{Element, KgTorsion};
+use super::model::FrameModel;
+use super::solve::{dof_owners, CaseResult, Factor, PreparedFrame};
+use crate::error::{Error, Result};
+use nalgebra::{DMatrix, SymmetricEigen};
+use serde::Serialize;
+
+/// Buckling analysis settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BucklingOptions {
+    /// Number of lowest positive buckling factors wanted (0 = no buckling analysis).
+    pub modes: usize,
+    /// Elements per member (>= 1; >= 2 recommended).
+    pub subdivisions: usize,
+    /// Treatment of the torsional term of Kg.
+    pub torsion: KgTorsion,
+    /// Index of the load case whose axial forces build Kg.
+    pub case: usize,
+}
+
+impl Default for BucklingOptions {
+    /// No buckling analysis; 2 subdivisions, torsional term omitted, first load case.
+    fn default() -> Self {
+        BucklingOptions { modes: 0, subdivisions: 2, torsion: KgTorsion::Omit, case: 0 }
+    }
+}
+
+/// Buckling results.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BucklingResult {
+    /// Lowest positive load factors, ascending (fewer than requested when the load case has too
+    /// few compressed members or Lanczos stopped first: see `converged`).
+    pub factors: Vec<f64>,
+    /// Mode shapes at the original nodes, `[ux, uy, uz, rx, ry, rz]`, scaled to a largest
+    /// translation of 1.
+    pub modes: Vec<Vec<[f64; 6]>>,
+    /// Whether every requested mode converged.
+    pub converged: bool,
+    /// Elements per member used.
+    pub subdivisions: usize,
+    /// Torsional term treatment used.
+    pub torsion: KgTorsion,
+    /// Free DOFs of the subdivided model.
+    pub n_dofs: usize,
+    /// Lanczos steps taken (= sparse solves).
+    pub lanczos_steps: usize,
+}
+
+/// The subdivided element set and its node count.
+fn subdivide(model: &FrameModel, elements: &[Element], parts: usize) -> (Vec<Element>, Vec<usize>, usize) {
+    let mut next = model.nodes.len() as u32;
+    let mut out = Vec::with_capacity(elements.len() * parts);
+    let mut owner = Vec::with_capacity(elements.len() * parts);
+    for (m, e) in elements.iter().enumerate() {
+        let k = if e.truss { 1 } else { parts };
+        let mut prev = e.nodes[0];
+        for s in 0..k {
+            let end = if s + 1 == k {
+                e.nodes[1]
+            } else {
+                next += 1;
+                next - 1
+            };
+            out.push(Element { nodes: [prev, end], length: e.length / k as f64, ..*e });
+            owner.push(m);
+            prev = end;
+        }
+    }
+    (out, owner, next as usize)
+}
+
+impl PreparedFrame {
+    /// Linear buckling of `model` (the model this frame was prepared from) under the load case
+    /// `static_result` (its axial forces build Kg).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] for `subdivisions == 0`, singularity errors of the subdivided
+    /// model, [`Error::BucklingNotConverged`] when no mode converged.
+    pub fn buckling(
+        &self,
+        model: &FrameModel,
+        static_result: &CaseResult,
+        opts: &BucklingOptions,
+    ) -> Result<BucklingResult> {
+        if opts.subdivisions == 0 {
+            return Err(Error::invalid("buckling subdivisions", "must be >= 1"));
+        }
+        let (elements, owner, n_nodes) = subdivide(model, &self.elements, opts.subdivisions);
+        let axial: Vec<f64> = owner.iter().map(|&m| static_result.member_forces[m][6]).collect();
+        let dofs = DofMap::new(n_nodes, &model.supports);
+        let pattern = Pattern::new(&dofs, &elements);
+        let k_values = pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
+        let factor = Factor::new(Factor::analyse(&pattern)?, &pattern, &k_values, &dof_owners(&dofs))?;
+        // G = -Kg
+        let g_values = pattern.assemble(elements.len(), |e| {
+            let mut kg = elements[e].global_geometric(axial[e], opts.torsion);
+            kg.iter_mut().flatten().for_each(|v| *v = -*v);
+            kg
+        });
+        let mut result = lanczos(&pattern, &k_values, &g_values, &factor, opts.modes);
+        let mut shapes = Vec::with_capacity(result.vectors.len());
+        for v in &result.vectors {
+            shapes.push(mode_shape(&dofs, v, model.nodes.len()));
+        }
+        if opts.modes > 0 && result.mu.is_empty() && result.any_positive {
+            return Err(Error::BucklingNotConverged { requested: opts.modes, steps: result.steps });
+        }
+        let factors: Vec<f64> = result.mu.iter().map(|m| 1.0 / m).collect();
+        result.vectors.clear();
+        Ok(BucklingResult {
+            converged: factors.len() == opts.modes || !result.any_positive,
+            factors,
+            modes: shapes,
+            subdivisions: opts.subdivisions,
+            torsion: opts.torsion,
+            n_dofs: dofs.n_free,
+            lanczos_steps: result.steps,
+        })
+    }
+}
+
+fn mode_shape(dofs: &DofMap, v: &[f64], n_original: usize) -> Vec<[f64; 6]> {
+    let mut shape = vec![[0.0; 6]; n_original];
+    for (n, s) in shape.iter_mut().enumerate() {
+        for k in 0..6 {
+            let i = dofs.index[6 * n + k];
+            if i != RESTRAINED {
+                s[k] = v[i as usize];
+            }
+        }
+    }
+    let (mut big, mut sign) = (0.0, 1.0);
+    for s in &shape {
+        for &c in &s[..3] {
+            if c.abs() > big {
+                big = c.abs();
+                sign = c.signum();
+            }
+        }
+    }
+    if big > 0.0 {
+        for s in &mut shape {
+            s.iter_mut().for_each(|c| *c *= sign / big);
+        }
+    }
+    shape
+}
+
+struct Lanczos {
+    /// Converged largest positive eigenvalues of K^-1 G, descending.
+    mu: Vec<f64>,
+    /// Their K-normalised eigenvectors.
+    vectors: Vec<Vec<f64>>,
+    steps: usize,
+    /// Whether any positive eigenvalue was seen (false: no compression anywhere).
+    any_positive: bool,
+}
+
+/// A deterministic start vector (xorshift; values in [-0.5, 0.5)).
+fn start_vector(n: usize) -> Vec<f64> {
+    let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
+    (0..n)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn lanczos(pattern: &Pattern, k: &[f64], g: &[f64], factor: &Factor, wanted: usize) -> Lanczos {
+    let n = pattern.n;
+    let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
+    if wanted == 0 || n == 0 {
+        return out;
+    }
+    let m_max = n.min(40 + 12 * wanted);
+    let mut q: Vec<Vec<f64>> = Vec::with_capacity(m_max);
+    let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
+    let mut kr = vec![0.0; n];
+    // q1 = K^-1 p / |.|_K
+    let mut r = start_vector(n);
+    let p = r.clone();
+    factor.solve(&mut r);
+    let b0 = dot(&r, &p).sqrt();
+    r.iter_mut().for_each(|v| *v /= b0);
+    q.push(r);
+    let mut gq = vec![0.0; n];
+    loop {
+        let j = q.len() - 1;
+        pattern.sym_mat_vec(g, &q[j], &mut gq);
+        let mut r = gq.clone();
+        factor.solve(&mut r);
+        out.steps += 1;
+        alpha.push(dot(&q[j], &gq));
+        // full reorthogonalisation in the K inner product, twice
+        for _ in 0..2 {
+            pattern.sym_mat_vec(k, &r, &mut kr);
+            for qi in &q {
+                let c = dot(qi, &kr);
+                r.iter_mut().zip(qi).for_each(|(a, b)| *a -= c * b);
+            }
+        }
+        pattern.sym_mat_vec(k, &r, &mut kr);
+        let b = dot(&r, &kr).max(0.0).sqrt();
+        let m = q.len();
+        let check =
+            m >= (2 * wanted + 10).min(m_max) && (m % 5 == 0 || m == m_max || b < 1e-12 * alpha[0].abs().max(1e-300));
+        if check || m == m_max {
+            let mut t = DMatrix::<f64>::zeros(m, m);
+            for i in 0..m {
+                t[(i, i)] = alpha[i];
+                if i + 1 < m {
+                    t[(i, i + 1)] = beta[i];
+                    t[(i + 1, i)] = beta[i];
+                }
+            }
+            let eig = SymmetricEigen::new(t);
+            let mut order: Vec<usize> = (0..m).collect();
+            order.sort_by(|&a, &c| eig.eigenvalues[c].total_cmp(&eig.eigenvalues[a]).then(a.cmp(&c)));
+            let positive: Vec<usize> = order.iter().copied().filter(|&i| eig.eigenvalues[i] > 0.0).collect();
+            out.any_positive = !positive.is_empty();
+            let scale = eig.eigenvalues.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
+            let take: Vec<usize> = positive.iter().copied().take(wanted).collect();
+            let converged: Vec<bool> = take
+                .iter()
+                .map(|&i| {
+                    let mu = eig.eigenvalues[i];
+                    b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-9 * mu.max(1e-12 * scale)
+                })
+                .collect();
+            let exhausted = b <= 1e-12 * scale || m == m_max;
+            let done = (take.len() == wanted && converged.iter().all(|&c| c)) || exhausted;
+            if done {
+                for (&i, &c) in take.iter().zip(&converged) {
+                    if !c {
+                        break;
+                    }
+                    let mut v = vec![0.0; n];
+                    for (l, ql) in q.iter().enumerate() {
+                        let s = eig.eigenvectors[(l, i)];
+                        v.iter_mut().zip(ql).for_each(|(a, b)| *a += s * b);
+                    }
+                    out.mu.push(eig.eigenvalues[i]);
+                    out.vectors.push(v);
+                }
+                return out;
+            }
+        }
+        beta.push(b);
+        r.iter_mut().for_each(|v| *v /= b);
+        q.push(r);
+    }
+}

@@ -1,0 +1,403 @@
+//! The 3D Euler-Bernoulli frame element: local axes, 12x12 elastic stiffness, 12x12 geometric
+//! stiffness, end forces.
+//!
+//! **Local axes** (OpenSees `geomTransf` convention): `x` runs from node i to node j; the member's
+//! reference ("web") vector `v` lies in the local x-z plane, so `z = normalise(v - (v.x) x)` and
+//! `y = z x x`, a right-handed frame. With `v` = the surface normal, the web (depth `h`, strong axis
+//! bending, `Iy`) is in the plane of `x` and the normal: bending about local y deflects along z.
+//!
+//! **DOF order** per element: `[u, v, w, rx, ry, rz]` at node i, then at node j, local or global.
+//!
+//! **Elastic stiffness**: the standard cubic-Hermite beam, e.g. McGuire, Gallagher & Ziemian,
+//! *Matrix Structural Analysis*, 2nd ed. (2000), eq. 4.34; axial EA/L, torsion GJ/L (St. Venant).
+//! **Geometric stiffness**: the same book's eq. 9.19 with only the axial force N (tension positive)
+//! kept: `N/L * [6/5, L/10, 2L^2/15, -L^2/30]` terms in both bending planes. The torsional term
+//! `N I_p / (A L)` is optional ([`KgTorsion`]): without warping DOFs it produces spurious low
+//! torsional modes of open sections, so the default omits it.
+//!
+//! The global matrices are built directly from outer products of the axis vectors
+//! (`R^T K_loc R = sum K_loc[a][b] r_a r_b^T` for each 3x3 block), ten times cheaper than `T^T K T`.
+
+use super::section::SectionProperties;
+use crate::error::{Error, Result};
+use serde::Serialize;
+
+/// How the torsional term of the geometric stiffness is treated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KgTorsion {
+    /// No torsion-axial coupling (the default): with no warping DOF the St. Venant-only torsional
+    /// buckling load `GJ A / I_p` of an open section is far below the real one, so keeping the term
+    /// gives spurious torsional modes first.
+    #[default]
+    Omit,
+    /// Keep `N I_p / (A L)` on the twist DOFs with the polar radius of gyration `I_p = Iy + Iz`
+    /// (McGuire et al. eq. 9.19's Wagner term for a doubly symmetric section).
+    PolarRadius,
+}
+
+/// A 12x12 element matrix.
+pub type Mat12 = [[f64; 12]; 12];
+
+/// One frame element ready for assembly (SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Element {
+    /// End nodes i, j.
+    pub nodes: [u32; 2],
+    /// Local axes as rows: x (along the member), y, z (web).
+    pub axes: [[f64; 3]; 3],
+    /// Length, m.
+    pub length: f64,
+    /// E A, N.
+    pub ea: f64,
+    /// E Iy (strong axis), N m2.
+    pub eiy: f64,
+    /// E Iz (weak axis), N m2.
+    pub eiz: f64,
+    /// G J, N m2.
+    pub gj: f64,
+    /// I_p / A = (Iy + Iz) / A, m2 (for [`KgTorsion::PolarRadius`]).
+    pub ip_over_a: f64,
+    /// Pin-ended bar: axial stiffness only (both ends spherical hinges).
+    pub truss: bool,
+}
+
+/// Local axes of a member from `pi` to `pj` with web reference vector `web` (any length).
+///
+/// # Errors
+/// [`Error::DegenerateMember`] when the member has zero length or `web` is (nearly) parallel to it.
+pub fn local_axes(member: usize, pi: [f64; 3], pj: [f64; 3], web: [f64; 3]) -> Result<([[f64; 3]; 3], f64)> {
+    let d = sub(pj, pi);
+    let length = norm(d);
+    if !(length.is_finite() && length > 0.0) {
+        return Err(Error::DegenerateMember { member, reason: format!("its length is {length}") });
+    }
+    let x = scale(d, 1.0 / length);
+    let vn = norm(web);
+    let along = dot(web, x);
+    let zr = sub(web, scale(x, along));
+    let zn = norm(zr);
+    if !(vn.is_finite() && zn > 1e-6 * vn) {
+        return Err(Error::DegenerateMember {
+            member,
+            reason: format!("its web vector {web:?} is zero or parallel to the member axis; give one across it"),
+        });
+    }
+    let z = scale(zr, 1.0 / zn);
+    let y = cross(z, x);
+    Ok(([x, y, z], length))
+}
+
+impl Element {
+    /// An element between `nodes` with the given axes, length (m), section and moduli (Pa).
+    pub fn new(
+        nodes: [u32; 2],
+        axes: [[f64; 3]; 3],
+        length: f64,
+        p: &SectionProperties,
+        e: f64,
+        g: f64,
+        truss: bool,
+    ) -> Self {
+        Element {
+            nodes,
+            axes,
+            length,
+            ea: e * p.area,
+            eiy: e * p.iy,
+            eiz: e * p.iz,
+            gj: g * p.j,
+            ip_over_a: p.polar() / p.area,
+            truss,
+        }
+    }
+
+    /// Elastic stiffness in local axes (N, m, rad).
+    pub fn local_stiffness(&self) -> Mat12 {
+        let l = self.length;
+        let mut k = [[0.0; 12]; 12];
+        let ax = self.ea / l;
+        set_sym(&mut k, 0, 0, ax);
+        set_sym(&mut k, 6, 6, ax);
+        set_sym(&mut k, 0, 6, -ax);
+        if self.truss {
+            return k;
+        }
+        let t = self.gj / l;
+        set_sym(&mut k, 3, 3, t);
+        set_sym(&mut k, 9, 9, t);
+        set_sym(&mut k, 3, 9, -t);
+        // x-y plane: v (1, 7) and rz (5, 11), EIz.
+        bending(&mut k, [1, 5, 7, 11], self.eiz, l, 1.0);
+        // x-z plane: w (2, 8) and ry (4, 10), EIy; ry = -dw/dx flips the coupling signs.
+        bending(&mut k, [2, 4, 8, 10], self.eiy, l, -1.0);
+        k
+    }
+
+    /// Elastic stiffness in global axes.
+    pub fn global_stiffness(&self) -> Mat12 {
+        let [x, y, z] = self.axes;
+        let l = self.length;
+        let mut k = [[0.0; 12]; 12];
+        for a in 0..2 {
+            for b in 0..2 {
+                let s = if a == b { 1.0 } else { -1.0 };
+                let (ra, rb) = (6 * a, 6 * b);
+                add_outer(&mut k, ra, rb, s * self.ea / l, x, x);
+                if self.truss {
+                    continue;
+                }
+                let (ca, cb) = (if a == 0 { 1.0 } else { -1.0 }, if b == 0 { 1.0 } else { -1.0 });
+                let (kz, ky) = (12.0 * self.eiz / l.powi(3), 12.0 * self.eiy / l.powi(3));
+                add_outer(&mut k, ra, rb, s * kz, y, y);
+                add_outer(&mut k, ra, rb, s * ky, z, z);
+                let (cz, cy) = (6.0 * self.eiz / (l * l), 6.0 * self.eiy / (l * l));
+                add_outer(&mut k, ra, rb + 3, ca * cz, y, z);
+                add_outer(&mut k, ra, rb + 3, -ca * cy, z, y);
+                add_outer(&mut k, ra + 3, rb, cb * cz, z, y);
+                add_outer(&mut k, ra + 3, rb, -cb * cy, y, z);
+                let (rz, ry, rt) = if a == b {
+                    (4.0 * self.eiz / l, 4.0 * self.eiy / l, self.gj / l)
+                } else {
+                    (2.0 * self.eiz / l, 2.0 * self.eiy / l, -self.gj / l)
+                };
+                add_outer(&mut k, ra + 3, rb + 3, rt, x, x);
+                add_outer(&mut k, ra + 3, rb + 3, rz, z, z);
+                add_outer(&mut k, ra + 3, rb + 3, ry, y, y);
+            }
+        }
+        k
+    }
+
+    /// Geometric stiffness in global axes for axial force `n` (N, tension positive).
+    pub fn global_geometric(&self, n: f64, torsion: KgTorsion) -> Mat12 {
+        let [x, y, z] = self.axes;
+        let l = self.length;
+        let mut k = [[0.0; 12]; 12];
+        for a in 0..2 {
+            for b in 0..2 {
+                let s = if a == b { 1.0 } else { -1.0 };
+                let (ra, rb) = (6 * a, 6 * b);
+                if self.truss {
+                    // A pin-ended bar: the string stiffness N/L on the transverse translations.
+                    add_outer(&mut k, ra, rb, s * n / l, y, y);
+                    add_outer(&mut k, ra, rb, s * n / l, z, z);
+                    continue;
+                }
+                let (ca, cb) = (if a == 0 { 1.0 } else { -1.0 }, if b == 0 { 1.0 } else { -1.0 });
+                let t = 1.2 * n / l;
+                add_outer(&mut k, ra, rb, s * t, y, y);
+                add_outer(&mut k, ra, rb, s * t, z, z);
+                let c = n / 10.0;
+                add_outer(&mut k, ra, rb + 3, ca * c, y, z);
+                add_outer(&mut k, ra, rb + 3, -ca * c, z, y);
+                add_outer(&mut k, ra + 3, rb, cb * c, z, y);
+                add_outer(&mut k, ra + 3, rb, -cb * c, y, z);
+                let r = if a == b { 2.0 * n * l / 15.0 } else { -n * l / 30.0 };
+                add_outer(&mut k, ra + 3, rb + 3, r, y, y);
+                add_outer(&mut k, ra + 3, rb + 3, r, z, z);
+                if torsion == KgTorsion::PolarRadius {
+                    add_outer(&mut k, ra + 3, rb + 3, s * n * self.ip_over_a / l, x, x);
+                }
+            }
+        }
+        k
+    }
+
+    /// Global element displacements (12) to local axes.
+    pub fn to_local(&self, ug: &[f64; 12]) -> [f64; 12] {
+        let mut d = [0.0; 12];
+        for blk in 0..4 {
+            let v = [ug[3 * blk], ug[3 * blk + 1], ug[3 * blk + 2]];
+            for (r, axis) in self.axes.iter().enumerate() {
+                d[3 * blk + r] = dot(*axis, v);
+            }
+        }
+        d
+    }
+
+    /// Local end forces to global axes.
+    pub fn to_global(&self, f: &[f64; 12]) -> [f64; 12] {
+        let mut g = [0.0; 12];
+        for blk in 0..4 {
+            for (r, axis) in self.axes.iter().enumerate() {
+                for c in 0..3 {
+                    g[3 * blk + c] += axis[c] * f[3 * blk + r];
+                }
+            }
+        }
+        g
+    }
+}
+
+/// `k[r][c] = k[c][r] = v`.
+fn set_sym(k: &mut Mat12, r: usize, c: usize, v: f64) {
+    k[r][c] = v;
+    k[c][r] = v;
+}
+
+/// The 4x4 bending block on DOFs `[t1, r1, t2, r2]`; `sign` = +1 for the x-y plane, -1 for x-z.
+fn bending(k: &mut Mat12, d: [usize; 4], ei: f64, l: f64, sign: f64) {
+    let (a, b, c, e) = (12.0 * ei / l.powi(3), 6.0 * ei / (l * l), 4.0 * ei / l, 2.0 * ei / l);
+    set_sym(k, d[0], d[0], a);
+    set_sym(k, d[2], d[2], a);
+    set_sym(k, d[0], d[2], -a);
+    set_sym(k, d[1], d[1], c);
+    set_sym(k, d[3], d[3], c);
+    set_sym(k, d[1], d[3], e);
+    set_sym(k, d[0], d[1], sign * b);
+    set_sym(k, d[0], d[3], sign * b);
+    set_sym(k, d[2], d[1], -sign * b);
+    set_sym(k, d[2], d[3], -sign * b);
+}
+
+/// Adds `coef * a b^T` to the 3x3 block at (`r0`, `c0`).
+#[inline]
+fn add_outer(k: &mut Mat12, r0: usize, c0: usize, coef: f64, a: [f64; 3], b: [f64; 3]) {
+    for i in 0..3 {
+        let ai = coef * a[i];
+        for j in 0..3 {
+            k[r0 + i][c0 + j] += ai * b[j];
+        }
+    }
+}
+
+/// `m v` for a 12x12 matrix.
+pub fn mat_vec(m: &Mat12, v: &[f64; 12]) -> [f64; 12] {
+    let mut out = [0.0; 12];
+    for (o, row) in out.iter_mut().zip(m) {
+        *o = row.iter().zip(v).map(|(a, b)| a * b).sum();
+    }
+    out
+}
+
+pub(crate) fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+pub(crate) fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+pub(crate) fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frame::section::Section;
+
+    fn element(pi: [f64; 3], pj: [f64; 3], web: [f64; 3]) -> Element {
+        let (axes, l) = local_axes(0, pi, pj, web).unwrap();
+        Element::new([0, 1], axes, l, &Section::default().properties().unwrap(), 70e9, 27e9, false)
+    }
+
+    fn transform(e: &Element, k: &Mat12) -> Mat12 {
+        // T^T K T with T = blockdiag(R, R, R, R), R rows = axes.
+        let mut t = [[0.0; 12]; 12];
+        for blk in 0..4 {
+            for r in 0..3 {
+                for c in 0..3 {
+                    t[3 * blk + r][3 * blk + c] = e.axes[r][c];
+                }
+            }
+        }
+        let mut out = [[0.0; 12]; 12];
+        for i in 0..12 {
+            for j in 0..12 {
+                let mut s = 0.0;
+                for a in 0..12 {
+                    for b in 0..12 {
+                        s += t[a][i] * k[a][b] * t[b][j];
+                    }
+                }
+                out[i][j] = s;
+            }
+        }
+        out
+    }
+
+    fn max_abs_diff(a: &Mat12, b: &Mat12) -> (f64, f64) {
+        let mut d: f64 = 0.0;
+        let mut m: f64 = 0.0;
+        for i in 0..12 {
+            for j in 0..12 {
+                d = d.max((a[i][j] - b[i][j]).abs());
+                m = m.max(b[i][j].abs());
+            }
+        }
+        (d, m)
+    }
+
+    #[test]
+    fn axes_follow_the_opensees_vecxz_convention() {
+        let (axes, l) = local_axes(0, [0.0; 3], [2.0, 0.0, 0.0], [0.3, 0.0, 5.0]).unwrap();
+        assert_eq!(l, 2.0);
+        assert_eq!(axes, [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+        assert!(local_axes(3, [0.0; 3], [0.0; 3], [0.0, 0.0, 1.0]).is_err());
+        assert!(matches!(
+            local_axes(3, [0.0; 3], [0.0, 0.0, 1.0], [0.0, 0.0, 2.0]),
+            Err(Error::DegenerateMember { member: 3, .. })
+        ));
+    }
+
+    #[test]
+    fn global_stiffness_equals_transformed_local() {
+        let e = element([0.1, 0.2, 0.3], [1.4, -0.7, 1.1], [0.2, 0.5, 1.0]);
+        let (d, m) = max_abs_diff(&e.global_stiffness(), &transform(&e, &e.local_stiffness()));
+        assert!(d < 1e-12 * m, "{d} vs {m}");
+    }
+
+    #[test]
+    fn geometric_stiffness_matches_the_textbook_in_local_axes() {
+        // Identity axes: global = local. McGuire et al. eq. 9.19 (axial part), N = -3 kN.
+        let e = element([0.0; 3], [2.0, 0.0, 0.0], [0.0, 0.0, 1.0]);
+        let (n, l) = (-3000.0, 2.0);
+        let kg = e.global_geometric(n, KgTorsion::PolarRadius);
+        let f = n / l;
+        assert!((kg[1][1] - 1.2 * f).abs() < 1e-9);
+        assert!((kg[1][5] - f * l / 10.0).abs() < 1e-9);
+        assert!((kg[1][11] - f * l / 10.0).abs() < 1e-9);
+        assert!((kg[7][5] + f * l / 10.0).abs() < 1e-9);
+        assert!((kg[2][4] + f * l / 10.0).abs() < 1e-9);
+        assert!((kg[8][4] - f * l / 10.0).abs() < 1e-9);
+        assert!((kg[5][5] - f * 2.0 * l * l / 15.0).abs() < 1e-9);
+        assert!((kg[5][11] + f * l * l / 30.0).abs() < 1e-9);
+        assert!((kg[3][3] - f * e.ip_over_a).abs() < 1e-9);
+        assert_eq!(e.global_geometric(n, KgTorsion::Omit)[3][3], 0.0);
+        assert_eq!(kg[0][0], 0.0);
+        // and it rotates like the elastic one
+        let r = element([0.1, 0.2, 0.3], [1.4, -0.7, 1.1], [0.2, 0.5, 1.0]);
+        let mut id = r;
+        id.axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let (d, m) = max_abs_diff(
+            &r.global_geometric(n, KgTorsion::PolarRadius),
+            &transform(&r, &id.global_geometric(n, KgTorsion::PolarRadius)),
+        );
+        assert!(d < 1e-12 * m, "{d} vs {m}");
+    }
+
+    #[test]
+    fn rigid_body_motion_gives_no_forces() {
+        let e = element([0.1, 0.2, 0.3], [1.4, -0.7, 1.1], [0.2, 0.5, 1.0]);
+        let (t, w) = ([0.3, -0.2, 0.5], [0.01, 0.02, -0.03]);
+        let mut ug = [0.0; 12];
+        for (n, p) in [[0.1, 0.2, 0.3], [1.4, -0.7, 1.1]].iter().enumerate() {
+            let u = cross(w, *p);
+            for k in 0..3 {
+                ug[6 * n + k] = t[k] + u[k];
+                ug[6 * n + 3 + k] = w[k];
+            }
+        }
+        let f = mat_vec(&e.local_stiffness(), &e.to_local(&ug));
+        let scale = e.ea * 0.5;
+        assert!(f.iter().all(|v| v.abs() < 1e-9 * scale), "{f:?}");
+        let fg = mat_vec(&e.global_stiffness(), &ug);
+        assert!(fg.iter().all(|v| v.abs() < 1e-9 * scale), "{fg:?}");
+    }
+}

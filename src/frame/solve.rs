@@ -1,0 +1,463 @@
+//! Linear static analysis: the sparse Cholesky factor (symbolic part kept per topology), the
+//! [`PreparedFrame`] that holds it, and the per-load-case results.
+
+use super::assemble::{DofMap, Pattern, RESTRAINED};
+use super::element::{mat_vec, Element};
+use super::model::{FrameModel, LoadCase, Member, Support};
+use super::supports::check_rigid_body_restraint;
+use crate::error::{Error, Result};
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par, Side};
+use serde::Serialize;
+use std::sync::Arc;
+
+/// A pivot of the unit-diagonal scaled stiffness below this (`L_ii^2`) means a mechanism: a real
+/// frame loses at most about 10 digits, a mechanism all 16.
+const PIVOT_TOLERANCE: f64 = 1e-13;
+
+/// Largest equilibrium residual `|K u - F| / |F|` accepted before the model is declared singular.
+const RESIDUAL_TOLERANCE: f64 = 1e-8;
+
+/// Sparse LL^T factor of a symmetric positive definite matrix, scaled to unit diagonal
+/// (`K = S^-1 Ks S^-1`, `S = diag(1 / sqrt(K_ii))`) for a meaningful pivot test.
+pub(crate) struct Factor {
+    symbolic: Arc<SymbolicCholesky<usize>>,
+    l_values: Vec<f64>,
+    scale: Vec<f64>,
+}
+
+impl Factor {
+    /// Symbolic analysis (AMD ordering) of `pattern`: done once per topology.
+    pub fn analyse(pattern: &Pattern) -> Result<Arc<SymbolicCholesky<usize>>> {
+        let sym = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, &pattern.col_ptr, None, &pattern.row_idx);
+        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Amd, Default::default()).map(Arc::new).map_err(
+            |e| Error::SingularFrame { node: 0, dof: 0, reason: format!("symbolic factorisation failed: {e:?}") },
+        )
+    }
+
+    /// Numeric factorisation of the matrix with upper-triangle `values` on `pattern`.
+    /// `dof_owner[i]` = global node DOF `6 n + k` of equation `i`, for error messages.
+    pub fn new(
+        symbolic: Arc<SymbolicCholesky<usize>>,
+        pattern: &Pattern,
+        values: &[f64],
+        dof_owner: &[usize],
+    ) -> Result<Self> {
+        let n = pattern.n;
+        let mut diag = vec![0.0; n];
+        for (j, d) in diag.iter_mut().enumerate() {
+            let last = pattern.col_ptr[j + 1] - 1;
+            debug_assert_eq!(pattern.row_idx[last], j);
+            *d = values[last];
+        }
+        let singular = |i: usize, reason: &str| Error::SingularFrame {
+            node: dof_owner[i] / 6,
+            dof: dof_owner[i] % 6,
+            reason: reason.to_string(),
+        };
+        if let Some(i) = diag.iter().position(|&d| !(d > 0.0 && d.is_finite())) {
+            return Err(singular(
+                i,
+                "this DOF has no stiffness (e.g. a rotation joined only by pin-ended bars); restrain it",
+            ));
+        }
+        let scale: Vec<f64> = diag.iter().map(|d| 1.0 / d.sqrt()).collect();
+        let mut scaled = values.to_vec();
+        for j in 0..n {
+            for p in pattern.col_ptr[j]..pattern.col_ptr[j + 1] {
+                scaled[p] *= scale[pattern.row_idx[p]] * scale[j];
+            }
+        }
+        let a = SparseColMatRef::new(
+            SymbolicSparseColMatRef::new_checked(n, n, &pattern.col_ptr, None, &pattern.row_idx),
+            &scaled,
+        );
+        let mut l_values = vec![0.0; symbolic.len_val()];
+        let mut mem = MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()));
+        let result = symbolic.factorize_numeric_llt(
+            &mut l_values,
+            a,
+            Side::Upper,
+            LltRegularization::default(),
+            Par::Seq,
+            MemStack::new(&mut mem),
+            Default::default(),
+        );
+        let perm_fwd: Vec<usize> = match symbolic.perm() {
+            Some(p) => p.arrays().0.to_vec(),
+            None => (0..n).collect(),
+        };
+        let mechanism = "the stiffness matrix is singular there: a mechanism (check supports and connectivity)";
+        if let Err(e) = result {
+            let faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index } = e;
+            return Err(singular(perm_fwd[index.min(n - 1)], mechanism));
+        }
+        let factor = Factor { symbolic, l_values, scale };
+        if let Some((i, _)) = factor.pivots().into_iter().enumerate().find(|&(_, d)| !(d > PIVOT_TOLERANCE)) {
+            return Err(singular(perm_fwd[i], mechanism));
+        }
+        Ok(factor)
+    }
+
+    /// Squared diagonal of L in pivot order (the pivots of the scaled matrix, in (0, 1]).
+    fn pivots(&self) -> Vec<f64> {
+        let n = self.scale.len();
+        let mut d = vec![0.0; n];
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => {
+                let (cp, ri) = (s.col_ptr(), s.row_idx());
+                for (j, dj) in d.iter_mut().enumerate() {
+                    for p in cp[j]..cp[j + 1] {
+                        if ri[p] == j {
+                            *dj = self.l_values[p] * self.l_values[p];
+                        }
+                    }
+                }
+            }
+            SymbolicCholeskyRaw::Supernodal(s) => {
+                let l = faer::sparse::linalg::cholesky::supernodal::SupernodalLltRef::new(s, &self.l_values);
+                for k in 0..s.n_supernodes() {
+                    let node = l.supernode(k);
+                    let v = node.val();
+                    for c in 0..v.ncols() {
+                        d[node.start() + c] = v[(c, c)] * v[(c, c)];
+                    }
+                }
+            }
+        }
+        d
+    }
+
+    /// Solves `K x = rhs` in place.
+    pub fn solve(&self, rhs: &mut [f64]) {
+        for (r, s) in rhs.iter_mut().zip(&self.scale) {
+            *r *= s;
+        }
+        let n = rhs.len();
+        let llt = LltRef::new(&self.symbolic, &self.l_values);
+        let mut mem = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+        let mat = MatMut::from_column_major_slice_mut(rhs, n, 1);
+        llt.solve_in_place_with_conj(Conj::No, mat, Par::Seq, MemStack::new(&mut mem));
+        for (r, s) in rhs.iter_mut().zip(&self.scale) {
+            *r *= s;
+        }
+    }
+
+    /// Non-zeros of L.
+    pub fn nnz(&self) -> usize {
+        self.l_values.len()
+    }
+}
+
+/// The reaction at a supported node, global axes: `[Fx, Fy, Fz, Mx, My, Mz]` (N, N m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Reaction {
+    /// The supported node.
+    pub node: u32,
+    /// Reaction forces and moments on the structure.
+    pub force: [f64; 6],
+}
+
+/// Results of one load case. Forces in N, moments in N m, lengths in m, energies in J.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CaseResult {
+    /// The load case's name.
+    pub name: String,
+    /// Strain energy `U = 1/2 F^T u`, J.
+    pub strain_energy_j: f64,
+    /// Sum of the element energies `1/2 d_e^T K_e d_e`, J (equals U in exact arithmetic).
+    pub element_energy_j: f64,
+    /// `|U - sum_e U_e| / U`.
+    pub energy_relative_difference: f64,
+    /// `|K u - F| / |F|` over the free DOFs, with `K u` summed from the element end forces.
+    pub equilibrium_residual: f64,
+    /// Node displacements `[ux, uy, uz, rx, ry, rz]`, m and rad, global axes.
+    pub displacements: Vec<[f64; 6]>,
+    /// Largest translation magnitude, m.
+    pub max_displacement_m: f64,
+    /// The node where it occurs.
+    pub max_displacement_node: u32,
+    /// Member end forces in local axes, the forces the nodes exert on the member (OpenSees
+    /// `localForce`): `[N_i, Vy_i, Vz_i, T_i, My_i, Mz_i, N_j, ..., Mz_j]`; axial tension is
+    /// `N_j > 0` (= `-N_i`).
+    pub member_forces: Vec<[f64; 12]>,
+    /// Largest combined stress `|N|/A + |My|/Wy + |Mz|/Wz` over members and ends, Pa.
+    pub max_stress_pa: f64,
+    /// `max_stress / f_y` of the worst member.
+    pub max_utilisation: f64,
+    /// That member.
+    pub max_utilisation_member: u32,
+    /// Support reactions.
+    pub reactions: Vec<Reaction>,
+    /// Resultant of the applied loads: forces (N) and moments about the origin (N m).
+    pub applied_resultant: [f64; 6],
+    /// Resultant of the reactions, same convention (balances `applied_resultant`).
+    pub reaction_resultant: [f64; 6],
+}
+
+/// Per-member strength data: `A`, `Wy`, `Wz`, `f_y`.
+type Strength = [f64; 4];
+
+/// A frame assembled and factorised once; analyse load cases, refactor after changes that keep
+/// the topology (positions, sections, materials) without redoing the symbolic analysis.
+pub struct PreparedFrame {
+    nodes: Vec<[f64; 3]>,
+    topology: (Vec<Member>, Vec<Support>),
+    pub(crate) elements: Vec<Element>,
+    pub(crate) dofs: DofMap,
+    pub(crate) pattern: Pattern,
+    pub(crate) factor: Factor,
+    strength: Vec<Strength>,
+}
+
+impl std::fmt::Debug for PreparedFrame {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PreparedFrame")
+            .field("nodes", &self.nodes.len())
+            .field("elements", &self.elements.len())
+            .field("free_dofs", &self.dofs.n_free)
+            .field("nnz_k", &self.pattern.nnz())
+            .field("nnz_l", &self.factor.nnz())
+            .finish()
+    }
+}
+
+/// Global node DOF (`6 n + k`) of each equation.
+pub(crate) fn dof_owners(dofs: &DofMap) -> Vec<usize> {
+    let mut owner = vec![0; dofs.n_free];
+    for (g, &i) in dofs.index.iter().enumerate() {
+        if i != RESTRAINED {
+            owner[i as usize] = g;
+        }
+    }
+    owner
+}
+
+fn strength(model: &FrameModel) -> Result<Vec<Strength>> {
+    let props = model.section_properties()?;
+    Ok(model
+        .members
+        .iter()
+        .map(|m| {
+            let p = &props[m.section as usize];
+            [p.area, p.wy, p.wz, model.materials[m.material as usize].f_y]
+        })
+        .collect())
+}
+
+/// Same members (with flags and sections ignored) and supports.
+fn topology_of(model: &FrameModel) -> (Vec<Member>, Vec<Support>) {
+    let members = model.members.iter().map(|m| Member { web: [0.0; 3], section: 0, material: 0, ..*m }).collect();
+    (members, model.supports.clone())
+}
+
+impl PreparedFrame {
+    /// Validates, checks the supports, numbers the DOFs, builds the sparsity pattern, analyses and
+    /// factorises the stiffness matrix.
+    ///
+    /// # Errors
+    /// Model errors ([`FrameModel::validate`]), mechanisms ([`Error::TooFewSupports`],
+    /// [`Error::CollinearSupports`], [`Error::SingularFrame`]).
+    pub fn new(model: &FrameModel) -> Result<Self> {
+        model.validate()?;
+        check_rigid_body_restraint(model)?;
+        let elements = model.elements()?;
+        let dofs = DofMap::new(model.nodes.len(), &model.supports);
+        if dofs.n_free == 0 {
+            return Err(Error::FrameModelInvalid { reason: "every DOF is restrained: nothing to analyse".into() });
+        }
+        let pattern = Pattern::new(&dofs, &elements);
+        let symbolic = Factor::analyse(&pattern)?;
+        let values = pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
+        let factor = Factor::new(symbolic, &pattern, &values, &dof_owners(&dofs))?;
+        Ok(PreparedFrame {
+            nodes: model.nodes.clone(),
+            topology: topology_of(model),
+            elements,
+            dofs,
+            pattern,
+            factor,
+            strength: strength(model)?,
+        })
+    }
+
+    /// Re-assembles and refactorises numerically for a model with the same topology (members'
+    /// nodes and truss flags, supports) and new positions, web vectors, sections or materials;
+    /// the symbolic factorisation is reused.
+    ///
+    /// # Errors
+    /// [`Error::FrameModelInvalid`] when the topology differs, model and singularity errors.
+    pub fn refactor(&mut self, model: &FrameModel) -> Result<()> {
+        model.validate()?;
+        if topology_of(model) != self.topology || model.nodes.len() != self.nodes.len() {
+            return Err(Error::FrameModelInvalid {
+                reason: "refactor needs the same nodes count, members and supports; build a new PreparedFrame".into(),
+            });
+        }
+        check_rigid_body_restraint(model)?;
+        let elements = model.elements()?;
+        let values = self.pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
+        let symbolic = self.factor.symbolic.clone();
+        self.factor = Factor::new(symbolic, &self.pattern, &values, &dof_owners(&self.dofs))?;
+        self.elements = elements;
+        self.nodes = model.nodes.clone();
+        self.strength = strength(model)?;
+        Ok(())
+    }
+
+    /// Number of free DOFs.
+    pub fn n_free_dofs(&self) -> usize {
+        self.dofs.n_free
+    }
+
+    /// Non-zeros of the factor L.
+    pub fn factor_nnz(&self) -> usize {
+        self.factor.nnz()
+    }
+
+    /// Solves one load case.
+    ///
+    /// # Errors
+    /// [`Error::FrameLoad`] for a bad load, [`Error::SingularFrame`] when the equilibrium residual
+    /// shows the factorisation could not be trusted.
+    pub fn solve(&self, case_index: usize, case: &LoadCase) -> Result<CaseResult> {
+        let nn = self.nodes.len();
+        let mut f_full = vec![0.0; 6 * nn];
+        for (i, l) in case.loads.iter().enumerate() {
+            if l.node as usize >= nn || !l.load.iter().all(|v| v.is_finite()) {
+                return Err(Error::FrameLoad {
+                    case: case_index,
+                    index: i,
+                    reason: "node out of range or a non-finite component".into(),
+                });
+            }
+            for k in 0..6 {
+                f_full[6 * l.node as usize + k] += l.load[k];
+            }
+        }
+        let mut u_free = vec![0.0; self.dofs.n_free];
+        for (g, &i) in self.dofs.index.iter().enumerate() {
+            if i != RESTRAINED {
+                u_free[i as usize] = f_full[g];
+            }
+        }
+        self.factor.solve(&mut u_free);
+        let mut u_full = vec![0.0; 6 * nn];
+        for (g, &i) in self.dofs.index.iter().enumerate() {
+            if i != RESTRAINED {
+                u_full[g] = u_free[i as usize];
+            }
+        }
+        // Element end forces, energies and the internal force vector K u.
+        let mut internal = vec![0.0; 6 * nn];
+        let mut member_forces = Vec::with_capacity(self.elements.len());
+        let mut element_energy = 0.0;
+        let (mut max_stress, mut max_util, mut worst) = (0.0f64, 0.0f64, 0u32);
+        for (m, e) in self.elements.iter().enumerate() {
+            let mut ug = [0.0; 12];
+            for (end, &n) in e.nodes.iter().enumerate() {
+                ug[6 * end..6 * end + 6].copy_from_slice(&u_full[6 * n as usize..6 * n as usize + 6]);
+            }
+            let d = e.to_local(&ug);
+            let f = mat_vec(&e.local_stiffness(), &d);
+            element_energy += 0.5 * d.iter().zip(&f).map(|(a, b)| a * b).sum::<f64>();
+            let fg = e.to_global(&f);
+            for (end, &n) in e.nodes.iter().enumerate() {
+                for k in 0..6 {
+                    internal[6 * n as usize + k] += fg[6 * end + k];
+                }
+            }
+            let [a, wy, wz, fy] = self.strength[m];
+            let stress = (0..2)
+                .map(|end| f[6 * end].abs() / a + f[6 * end + 4].abs() / wy + f[6 * end + 5].abs() / wz)
+                .fold(0.0, f64::max);
+            max_stress = max_stress.max(stress);
+            if stress / fy > max_util {
+                max_util = stress / fy;
+                worst = m as u32;
+            }
+            member_forces.push(f);
+        }
+        let strain_energy = 0.5 * f_full.iter().zip(&u_full).map(|(a, b)| a * b).sum::<f64>();
+        let f_norm = f_full.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let mut res2 = 0.0;
+        for (g, &i) in self.dofs.index.iter().enumerate() {
+            if i != RESTRAINED {
+                res2 += (internal[g] - f_full[g]).powi(2);
+            }
+        }
+        let equilibrium_residual = if f_norm > 0.0 { res2.sqrt() / f_norm } else { res2.sqrt() };
+        if !(equilibrium_residual <= RESIDUAL_TOLERANCE) {
+            let (g, _) = (0..6 * nn)
+                .filter(|&g| self.dofs.index[g] != RESTRAINED)
+                .map(|g| (g, (internal[g] - f_full[g]).abs()))
+                .fold((0, -1.0), |best, x| if x.1 > best.1 { x } else { best });
+            return Err(Error::SingularFrame {
+                node: g / 6,
+                dof: g % 6,
+                reason: format!(
+                    "the equilibrium residual |Ku - F|/|F| = {equilibrium_residual:.3e} is too large: the model is (nearly) a mechanism"
+                ),
+            });
+        }
+        let mut reactions = Vec::new();
+        let mut reaction_resultant = [0.0; 6];
+        let mut applied_resultant = [0.0; 6];
+        for n in 0..nn {
+            let p = self.nodes[n];
+            accumulate_resultant(&mut applied_resultant, p, &f_full[6 * n..6 * n + 6]);
+            if (0..6).any(|k| self.dofs.index[6 * n + k] == RESTRAINED) {
+                let mut r = [0.0; 6];
+                for k in 0..6 {
+                    if self.dofs.index[6 * n + k] == RESTRAINED {
+                        r[k] = internal[6 * n + k] - f_full[6 * n + k];
+                    }
+                }
+                accumulate_resultant(&mut reaction_resultant, p, &r);
+                reactions.push(Reaction { node: n as u32, force: r });
+            }
+        }
+        let displacements: Vec<[f64; 6]> =
+            u_full.chunks_exact(6).map(|c| [c[0], c[1], c[2], c[3], c[4], c[5]]).collect();
+        let (max_node, max_disp) = displacements
+            .iter()
+            .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+            .enumerate()
+            .fold((0, 0.0), |best, x| if x.1 > best.1 { x } else { best });
+        Ok(CaseResult {
+            name: case.name.clone(),
+            strain_energy_j: strain_energy,
+            element_energy_j: element_energy,
+            energy_relative_difference: if strain_energy != 0.0 {
+                (strain_energy - element_energy).abs() / strain_energy.abs()
+            } else {
+                element_energy.abs()
+            },
+            equilibrium_residual,
+            displacements,
+            max_displacement_m: max_disp,
+            max_displacement_node: max_node as u32,
+            member_forces,
+            max_stress_pa: max_stress,
+            max_utilisation: max_util,
+            max_utilisation_member: worst,
+            reactions,
+            applied_resultant,
+            reaction_resultant,
+        })
+    }
+}
+
+/// Adds a nodal force/moment at `p` to a resultant (forces, moments about the origin).
+fn accumulate_resultant(total: &mut [f64; 6], p: [f64; 3], f: &[f64]) {
+    let m = super::element::cross(p, [f[0], f[1], f[2]]);
+    for k in 0..3 {
+        total[k] += f[k];
+        total[3 + k] += f[3 + k] + m[k];
+    }
+}
