@@ -46,8 +46,9 @@ pub struct BucklingResult {
     /// Lowest positive load factors, ascending (fewer than requested when the load case has too
     /// few compressed members or Lanczos stopped first: see `converged`).
     pub factors: Vec<f64>,
-    /// Mode shapes at the original nodes, `[ux, uy, uz, rx, ry, rz]`, scaled to a largest
-    /// translation of 1.
+    /// Mode shapes `[ux, uy, uz, rx, ry, rz]` at every node of the subdivided model, scaled to a
+    /// largest translation of +1: first the model's nodes, then the `subdivisions - 1` interior
+    /// nodes of each beam member in member order (from node i to node j).
     pub modes: Vec<Vec<[f64; 6]>>,
     /// Whether every requested mode converged.
     pub converged: bool,
@@ -115,7 +116,7 @@ impl PreparedFrame {
         let mut result = lanczos(&pattern, &k_values, &g_values, &factor, opts.modes);
         let mut shapes = Vec::with_capacity(result.vectors.len());
         for v in &result.vectors {
-            shapes.push(mode_shape(&dofs, v, model.nodes.len()));
+            shapes.push(mode_shape(&dofs, v, n_nodes));
         }
         if opts.modes > 0 && result.mu.is_empty() && result.any_positive {
             return Err(Error::BucklingNotConverged { requested: opts.modes, steps: result.steps });
@@ -134,8 +135,8 @@ impl PreparedFrame {
     }
 }
 
-fn mode_shape(dofs: &DofMap, v: &[f64], n_original: usize) -> Vec<[f64; 6]> {
-    let mut shape = vec![[0.0; 6]; n_original];
+fn mode_shape(dofs: &DofMap, v: &[f64], n_nodes: usize) -> Vec<[f64; 6]> {
+    let mut shape = vec![[0.0; 6]; n_nodes];
     for (n, s) in shape.iter_mut().enumerate() {
         for k in 0..6 {
             let i = dofs.index[6 * n + k];
@@ -238,15 +239,16 @@ fn lanczos(pattern: &Pattern, k: &[f64], g: &[f64], factor: &Factor, wanted: usi
             let eig = SymmetricEigen::new(t);
             let mut order: Vec<usize> = (0..m).collect();
             order.sort_by(|&a, &c| eig.eigenvalues[c].total_cmp(&eig.eigenvalues[a]).then(a.cmp(&c)));
-            let positive: Vec<usize> = order.iter().copied().filter(|&i| eig.eigenvalues[i] > 0.0).collect();
-            out.any_positive = !positive.is_empty();
             let scale = eig.eigenvalues.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
+            // round-off makes a tension-only Kg show tiny positive mu: ignore those below 1e-10 of the spectrum
+            let positive: Vec<usize> = order.iter().copied().filter(|&i| eig.eigenvalues[i] > 1e-10 * scale).collect();
+            out.any_positive = !positive.is_empty();
             let take: Vec<usize> = positive.iter().copied().take(wanted).collect();
             let converged: Vec<bool> = take
                 .iter()
                 .map(|&i| {
                     let mu = eig.eigenvalues[i];
-                    b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-9 * mu.max(1e-12 * scale)
+                    b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-9 * mu
                 })
                 .collect();
             let exhausted = b <= 1e-12 * scale || m == m_max;

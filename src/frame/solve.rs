@@ -20,8 +20,11 @@ use std::sync::Arc;
 /// frame loses at most about 10 digits, a mechanism all 16.
 const PIVOT_TOLERANCE: f64 = 1e-13;
 
-/// Largest equilibrium residual `|K u - F| / |F|` accepted before the model is declared singular.
-const RESIDUAL_TOLERANCE: f64 = 1e-8;
+/// Largest backward error `|K u - F| / (| sum_e |K_e u_e| | + |F|)` accepted before the solution is
+/// declared untrustworthy (a near-mechanism). Scaled by the element force magnitudes, because the
+/// plain `|K u - F| / |F|` of a sound but ill-conditioned model (a roof on one fixed support) sits
+/// at `eps |K| |u| / |F|`, around 1e-8.
+const BACKWARD_ERROR_TOLERANCE: f64 = 1e-9;
 
 /// Sparse LL^T factor of a symmetric positive definite matrix, scaled to unit diagonal
 /// (`K = S^-1 Ks S^-1`, `S = diag(1 / sqrt(K_ii))`) for a meaningful pivot test.
@@ -212,6 +215,7 @@ pub struct PreparedFrame {
     pub(crate) dofs: DofMap,
     pub(crate) pattern: Pattern,
     pub(crate) factor: Factor,
+    k_values: Vec<f64>,
     strength: Vec<Strength>,
 }
 
@@ -282,6 +286,7 @@ impl PreparedFrame {
             dofs,
             pattern,
             factor,
+            k_values: values,
             strength: strength(model)?,
         })
     }
@@ -304,6 +309,7 @@ impl PreparedFrame {
         let values = self.pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
         let symbolic = self.factor.symbolic.clone();
         self.factor = Factor::new(symbolic, &self.pattern, &values, &dof_owners(&self.dofs))?;
+        self.k_values = values;
         self.elements = elements;
         self.nodes = model.nodes.clone();
         self.strength = strength(model)?;
@@ -318,6 +324,26 @@ impl PreparedFrame {
     /// Non-zeros of the factor L.
     pub fn factor_nnz(&self) -> usize {
         self.factor.nnz()
+    }
+
+    /// Solves `K u = f` in place, with up to three steps of iterative refinement (residual from the
+    /// assembled K) so that ill-conditioned but sound models (e.g. a roof on one fixed support)
+    /// still reach a residual near round-off.
+    fn solve_refined(&self, f: &mut [f64]) {
+        let rhs = f.to_vec();
+        let f_norm = rhs.iter().map(|v| v * v).sum::<f64>().sqrt();
+        self.factor.solve(f);
+        let mut ku = vec![0.0; f.len()];
+        for _ in 0..3 {
+            self.pattern.sym_mat_vec(&self.k_values, f, &mut ku);
+            let mut r: Vec<f64> = rhs.iter().zip(&ku).map(|(a, b)| a - b).collect();
+            let r_norm = r.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if !(r_norm > 1e-14 * f_norm) {
+                break;
+            }
+            self.factor.solve(&mut r);
+            f.iter_mut().zip(&r).for_each(|(a, b)| *a += b);
+        }
     }
 
     /// Solves one load case.
@@ -346,7 +372,7 @@ impl PreparedFrame {
                 u_free[i as usize] = f_full[g];
             }
         }
-        self.factor.solve(&mut u_free);
+        self.solve_refined(&mut u_free);
         let mut u_full = vec![0.0; 6 * nn];
         for (g, &i) in self.dofs.index.iter().enumerate() {
             if i != RESTRAINED {
@@ -355,6 +381,7 @@ impl PreparedFrame {
         }
         // Element end forces, energies and the internal force vector K u.
         let mut internal = vec![0.0; 6 * nn];
+        let mut internal_abs = vec![0.0; 6 * nn];
         let mut member_forces = Vec::with_capacity(self.elements.len());
         let mut element_energy = 0.0;
         let (mut max_stress, mut max_util, mut worst) = (0.0f64, 0.0f64, 0u32);
@@ -370,6 +397,7 @@ impl PreparedFrame {
             for (end, &n) in e.nodes.iter().enumerate() {
                 for k in 0..6 {
                     internal[6 * n as usize + k] += fg[6 * end + k];
+                    internal_abs[6 * n as usize + k] += fg[6 * end + k].abs();
                 }
             }
             let [a, wy, wz, fy] = self.strength[m];
@@ -385,23 +413,27 @@ impl PreparedFrame {
         }
         let strain_energy = 0.5 * f_full.iter().zip(&u_full).map(|(a, b)| a * b).sum::<f64>();
         let f_norm = f_full.iter().map(|v| v * v).sum::<f64>().sqrt();
-        let mut res2 = 0.0;
+        let (mut res2, mut scale2) = (0.0, 0.0);
+        let (mut worst_dof, mut worst_r) = (0, -1.0);
         for (g, &i) in self.dofs.index.iter().enumerate() {
             if i != RESTRAINED {
-                res2 += (internal[g] - f_full[g]).powi(2);
+                let r = (internal[g] - f_full[g]).abs();
+                res2 += r * r;
+                scale2 += internal_abs[g] * internal_abs[g];
+                if r > worst_r {
+                    (worst_dof, worst_r) = (g, r);
+                }
             }
         }
         let equilibrium_residual = if f_norm > 0.0 { res2.sqrt() / f_norm } else { res2.sqrt() };
-        if !(equilibrium_residual <= RESIDUAL_TOLERANCE) {
-            let (g, _) = (0..6 * nn)
-                .filter(|&g| self.dofs.index[g] != RESTRAINED)
-                .map(|g| (g, (internal[g] - f_full[g]).abs()))
-                .fold((0, -1.0), |best, x| if x.1 > best.1 { x } else { best });
+        let denominator = scale2.sqrt() + f_norm;
+        let backward = if denominator > 0.0 { res2.sqrt() / denominator } else { 0.0 };
+        if !(backward <= BACKWARD_ERROR_TOLERANCE) {
             return Err(Error::SingularFrame {
-                node: g / 6,
-                dof: g % 6,
+                node: worst_dof / 6,
+                dof: worst_dof % 6,
                 reason: format!(
-                    "the equilibrium residual |Ku - F|/|F| = {equilibrium_residual:.3e} is too large: the model is (nearly) a mechanism"
+                    "the solution does not satisfy equilibrium there (componentwise backward error {backward:.3e}, |Ku - F|/|F| = {equilibrium_residual:.3e}): the model is (nearly) a mechanism"
                 ),
             });
         }
