@@ -8,6 +8,7 @@ use super::supports::check_rigid_body_restraint;
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
@@ -38,9 +39,14 @@ impl Factor {
     /// Symbolic analysis (AMD ordering) of `pattern`: done once per topology.
     pub fn analyse(pattern: &Pattern) -> Result<Arc<SymbolicCholesky<usize>>> {
         let sym = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, &pattern.col_ptr, None, &pattern.row_idx);
-        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Amd, Default::default()).map(Arc::new).map_err(
-            |e| Error::SingularFrame { node: 0, dof: 0, reason: format!("symbolic factorisation failed: {e:?}") },
-        )
+        let perm = PermRef::new_checked(&pattern.perm, &pattern.perm_inv, pattern.n);
+        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Custom(perm), Default::default())
+            .map(Arc::new)
+            .map_err(|e| Error::SingularFrame {
+                node: 0,
+                dof: 0,
+                reason: format!("symbolic factorisation failed: {e:?}"),
+            })
     }
 
     /// Numeric factorisation of the matrix with upper-triangle `values` on `pattern`.

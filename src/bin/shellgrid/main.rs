@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 mod common;
 // [subcommand modules]
+mod analyze;
 
 /// Structured triangular gridshells on free-form roofs.
 #[derive(Parser)]
@@ -17,12 +18,15 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     // [subcommands]
+    /// Analyse a grid as a rigid-jointed space frame (strain energy, forces, buckling).
+    Analyze(analyze::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: common::CliResult = match cli.command {
         // [dispatch]
+        Command::Analyze(a) => analyze::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
