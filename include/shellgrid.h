@@ -123,6 +123,106 @@
 #define SG_ERR_UNREFERENCED_VERTEX 29
 
 /**
+ * A member section has bad dimensions or constants.
+ */
+#define SG_ERR_FRAME_SECTION 110
+
+/**
+ * A material constant is out of range (E, G, nu, rho, fy).
+ */
+#define SG_ERR_FRAME_MATERIAL 111
+
+/**
+ * A support point is farther than the tolerance from the grid boundary.
+ */
+#define SG_ERR_SUPPORT_OFF_GRID 112
+
+/**
+ * Two support points snap to the same node.
+ */
+#define SG_ERR_SUPPORT_CONFLICT 113
+
+/**
+ * The supports leave a rigid-body motion free.
+ */
+#define SG_ERR_TOO_FEW_SUPPORTS 114
+
+/**
+ * All hinged supports lie on one line.
+ */
+#define SG_ERR_COLLINEAR_SUPPORTS 115
+
+/**
+ * The frame stiffness matrix is singular (a mechanism).
+ */
+#define SG_ERR_SINGULAR_FRAME 116
+
+/**
+ * A load is NaN, infinite or on a missing node.
+ */
+#define SG_ERR_FRAME_LOAD 117
+
+/**
+ * A member has zero length or a web vector along its axis.
+ */
+#define SG_ERR_DEGENERATE_MEMBER 118
+
+/**
+ * An explicit frame model is inconsistent.
+ */
+#define SG_ERR_FRAME_MODEL 119
+
+/**
+ * The buckling eigen-solver found no converged mode.
+ */
+#define SG_ERR_BUCKLING_NOT_CONVERGED 120
+
+/**
+ * `SgStructureParams.section_kind`: I/H section, `section_dims` = h, b, t_web, t_flange (mm).
+ */
+#define SG_SECTION_IBEAM 0
+
+/**
+ * `SgStructureParams.section_kind`: rectangular hollow section, `section_dims` = h, b, t (mm).
+ */
+#define SG_SECTION_RHS 1
+
+/**
+ * `SgStructureParams.section_kind`: circular hollow section, `section_dims` = d, t (mm).
+ */
+#define SG_SECTION_CHS 2
+
+/**
+ * `SgStructureParams.section_kind`: properties given in `section_properties`.
+ */
+#define SG_SECTION_GIVEN 3
+
+/**
+ * `SgFrameResult.buckling_status`: no buckling analysis was requested.
+ */
+#define SG_BUCKLING_NOT_REQUESTED 0
+
+/**
+ * `SgFrameResult.buckling_status`: every requested mode converged.
+ */
+#define SG_BUCKLING_CONVERGED 1
+
+/**
+ * `SgFrameResult.buckling_status`: fewer modes than requested converged.
+ */
+#define SG_BUCKLING_PARTIAL 2
+
+/**
+ * `SgFrameResult.buckling_status`: no compression anywhere, so no positive buckling factor.
+ */
+#define SG_BUCKLING_NONE_POSITIVE 3
+
+/**
+ * An immutable, thread-safe analysis result (opaque).
+ */
+typedef struct SgFrameAnalysis SgFrameAnalysis;
+
+/**
  * Summary of a valid mesh, filled by `sg_mesh_validate`.
  */
 typedef struct SgMeshInfo {
@@ -214,6 +314,169 @@ typedef struct SgBuiltinSurfaceInfo {
   double grid_length;
 } SgBuiltinSurfaceInfo;
 
+/**
+ * Parameters of the structural analysis. Fill with `sg_structure_params_default()` and change
+ * what you need. Units: section dimensions mm, everything else SI; support points model units.
+ */
+typedef struct SgStructureParams {
+  /**
+   * Set to `sizeof(SgStructureParams)` (done by `sg_structure_params_default`).
+   */
+  uint32_t struct_size;
+  /**
+   * `SG_SECTION_IBEAM` (default), `SG_SECTION_RHS`, `SG_SECTION_CHS` or `SG_SECTION_GIVEN`.
+   */
+  int32_t section_kind;
+  /**
+   * Section dimensions in mm (see the kinds); default 250, 120, 6, 8.
+   */
+  double section_dims[4];
+  /**
+   * For `SG_SECTION_GIVEN`: A (m2), Iy (strong, m4), Iz (m4), J (m4), Wy (m3), Wz (m3).
+   */
+  double section_properties[6];
+  /**
+   * Young's modulus, Pa (default 70e9, aluminium 6061-T6).
+   */
+  double youngs_modulus;
+  /**
+   * Poisson's ratio (default 0.3).
+   */
+  double poisson_ratio;
+  /**
+   * Shear modulus, Pa (default 27e9; <= 0 derives E / (2 (1 + nu))).
+   */
+  double shear_modulus;
+  /**
+   * Density, kg/m3 (default 2700).
+   */
+  double density;
+  /**
+   * Design strength f_0.2 / f_y, Pa (default 240e6).
+   */
+  double strength;
+  /**
+   * Area load, kN/m2, global -Z (default 1.0).
+   */
+  double load_kn_m2;
+  /**
+   * 1: apply the area load to the plan projection (snow); 0: surface area (default).
+   */
+  int32_t plan_load;
+  /**
+   * 1: add self-weight; 0: not (default).
+   */
+  int32_t self_weight;
+  /**
+   * One model unit in metres (default 1.0; 0.001 for mm).
+   */
+  double model_unit_m;
+  /**
+   * 1: fixed supports (all six DOFs); 0: hinged (default).
+   */
+  int32_t support_fixed;
+  /**
+   * Number of automatic supports along the outer boundary, used when `support_points` is NULL
+   * (default 6).
+   */
+  uint32_t support_auto_count;
+  /**
+   * Support points, `3 * n_support_points` doubles (model units), snapped to the nearest
+   * boundary node; NULL for automatic supports.
+   */
+  const double *support_points;
+  /**
+   * Number of support points.
+   */
+  size_t n_support_points;
+  /**
+   * Largest snap distance, model units; <= 0 means the mean member length (default 0).
+   */
+  double support_tolerance;
+  /**
+   * Buckling modes to compute (default 0 = none).
+   */
+  uint32_t buckling_modes;
+  /**
+   * Elements per member in the buckling analysis (default 2).
+   */
+  uint32_t buckling_subdivisions;
+  /**
+   * 1: keep the torsional term of Kg with I_p = Iy + Iz; 0: omit it (default).
+   */
+  int32_t kg_torsion_polar;
+} SgStructureParams;
+
+/**
+ * Summary of an analysis (first load case), SI units.
+ */
+typedef struct SgFrameResult {
+  /**
+   * Set to `sizeof(SgFrameResult)` (done by `sg_frame_result_default`).
+   */
+  uint32_t struct_size;
+  /**
+   * One of `SG_BUCKLING_*`.
+   */
+  int32_t buckling_status;
+  /**
+   * Strain energy U = 1/2 F.u, J.
+   */
+  double strain_energy_j;
+  /**
+   * Sum of element energies, J (cross-check of U).
+   */
+  double element_energy_j;
+  /**
+   * Equilibrium residual |K u - F| / |F|.
+   */
+  double equilibrium_residual;
+  /**
+   * Largest node translation, m.
+   */
+  double max_displacement_m;
+  /**
+   * Total member mass, kg.
+   */
+  double mass_kg;
+  /**
+   * Largest combined stress |N|/A + |My|/Wy + |Mz|/Wz, Pa.
+   */
+  double max_stress_pa;
+  /**
+   * Largest utilisation (stress / strength).
+   */
+  double max_utilisation;
+  /**
+   * Lowest positive buckling factor (NaN when none was computed or found).
+   */
+  double first_buckling_factor;
+  /**
+   * Node count.
+   */
+  uint64_t n_nodes;
+  /**
+   * Member count.
+   */
+  uint64_t n_members;
+  /**
+   * Free DOFs.
+   */
+  uint64_t n_free_dofs;
+  /**
+   * Number of buckling factors found.
+   */
+  uint64_t n_buckling_factors;
+  /**
+   * Node of the largest displacement.
+   */
+  uint32_t max_displacement_node;
+  /**
+   * Member of the largest utilisation.
+   */
+  uint32_t max_utilisation_member;
+} SgFrameResult;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -296,6 +559,94 @@ int32_t sg_builtin_surface_supports(const char *name,
                                     double *xyz,
                                     size_t capacity,
                                     size_t *n_points);
+
+/**
+ * The default structural parameters (H250x120x6x8, 6061-T6, 1 kN/m2, auto:6 hinged, m).
+ */
+struct SgStructureParams sg_structure_params_default(void);
+
+/**
+ * An `SgFrameResult` with `struct_size` set and everything else zero.
+ */
+struct SgFrameResult sg_frame_result_default(void);
+
+/**
+ * Analyses a triangle-mesh grid (its unique edges are the members) as a rigid-jointed space
+ * frame and fills `*out` with the summary. `xyz`: `3 * n_vertices` doubles (model units),
+ * `tri`: `3 * n_tri` vertex indices. Errors: mesh codes, `SG_ERR_FRAME_*`, `SG_ERR_SUPPORT_*`,
+ * `SG_ERR_TOO_FEW_SUPPORTS`, `SG_ERR_COLLINEAR_SUPPORTS`, `SG_ERR_SINGULAR_FRAME`.
+ */
+int32_t sg_frame_analyze_mesh(const double *xyz,
+                              size_t n_vertices,
+                              const uint32_t *tri,
+                              size_t n_tri,
+                              const struct SgStructureParams *params,
+                              struct SgFrameResult *out_result);
+
+/**
+ * Like `sg_frame_analyze_mesh` but keeps everything in a handle `*out_analysis` (free it with
+ * `sg_frame_analysis_free`).
+ */
+int32_t sg_frame_analysis_new(const double *xyz,
+                              size_t n_vertices,
+                              const uint32_t *tri,
+                              size_t n_tri,
+                              const struct SgStructureParams *params,
+                              struct SgFrameAnalysis **out_analysis);
+
+/**
+ * Frees an analysis; NULL is a no-op.
+ */
+void sg_frame_analysis_free(struct SgFrameAnalysis *analysis);
+
+/**
+ * The summary of an analysis.
+ */
+int32_t sg_frame_analysis_result(const struct SgFrameAnalysis *analysis,
+                                 struct SgFrameResult *out_result);
+
+/**
+ * Node displacements of the first load case, 6 doubles per node `[ux, uy, uz, rx, ry, rz]`
+ * (m, rad, global axes); count-then-copy, `capacity` and `*len` in doubles.
+ */
+int32_t sg_frame_analysis_displacements(const struct SgFrameAnalysis *analysis,
+                                        double *buf,
+                                        size_t capacity,
+                                        size_t *len);
+
+/**
+ * Member end forces of the first load case in local axes, 12 doubles per member
+ * `[N, Vy, Vz, T, My, Mz]` at node i then j (N, N m; forces of the nodes on the member, axial
+ * tension = the 7th value > 0); members in `sg_frame_analysis_members` order.
+ */
+int32_t sg_frame_analysis_member_forces(const struct SgFrameAnalysis *analysis,
+                                        double *buf,
+                                        size_t capacity,
+                                        size_t *len);
+
+/**
+ * The members' end nodes, 2 indices per member (the mesh's unique edges, sorted).
+ */
+int32_t sg_frame_analysis_members(const struct SgFrameAnalysis *analysis,
+                                  uint32_t *buf,
+                                  size_t capacity,
+                                  size_t *len);
+
+/**
+ * The buckling factors found, ascending (empty without a buckling analysis).
+ */
+int32_t sg_frame_analysis_buckling_factors(const struct SgFrameAnalysis *analysis,
+                                           double *buf,
+                                           size_t capacity,
+                                           size_t *len);
+
+/**
+ * The JSON report (UTF-8, NUL-terminated; `*len` counts the NUL), count-then-copy.
+ */
+int32_t sg_frame_analysis_report_json(const struct SgFrameAnalysis *analysis,
+                                      char *buf,
+                                      size_t capacity,
+                                      size_t *len);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -12,6 +12,7 @@
 pub mod mesh;
 pub mod status;
 // [ffi modules]
+pub mod frame;
 
 use crate::error::Error;
 use status::*;

@@ -111,3 +111,32 @@ pub fn write_fe_model(result: &FrameResult, model_unit_m: f64, path: &std::path:
         .map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })?;
     std::fs::write(path, text).map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })
 }
+
+/// A compact JSON report of the analysis (no per-node arrays): counts, mass, per-case energy,
+/// residuals, extremes and resultants, supports with snap distances, buckling factors.
+pub fn report_json(result: &FrameResult) -> Value {
+    let cases: Vec<Value> = result
+        .cases
+        .iter()
+        .map(|c| {
+            json!({"name": c.name, "strain_energy_J": c.strain_energy_j, "element_energy_J": c.element_energy_j,
+                   "energy_relative_difference": c.energy_relative_difference,
+                   "equilibrium_residual": c.equilibrium_residual, "max_displacement_m": c.max_displacement_m,
+                   "max_displacement_node": c.max_displacement_node, "max_stress_Pa": c.max_stress_pa,
+                   "max_utilisation": c.max_utilisation, "max_utilisation_member": c.max_utilisation_member,
+                   "applied_resultant": c.applied_resultant, "reaction_resultant": c.reaction_resultant})
+        })
+        .collect();
+    json!({
+        "nodes": result.n_nodes,
+        "members": result.n_members,
+        "free_dofs": result.n_free_dofs,
+        "mass_kg": result.mass_kg,
+        "strain_energy_J": result.strain_energy_j(),
+        "cases": cases,
+        "supports": result.supports,
+        "buckling": result.buckling.as_ref().map(|b| json!({
+            "factors": b.factors, "converged": b.converged, "subdivisions": b.subdivisions,
+            "torsion": b.torsion, "dofs": b.n_dofs, "lanczos_steps": b.lanczos_steps})),
+    })
+}

@@ -32,7 +32,7 @@ pub mod supports;
 
 pub use buckling::{BucklingOptions, BucklingResult};
 pub use element::KgTorsion;
-pub use export::{export_fe_model, write_fe_model};
+pub use export::{export_fe_model, report_json, write_fe_model};
 pub use material::Material;
 pub use model::{FrameModel, LoadCase, Member, NodalLoad, Support};
 pub use section::{Section, SectionProperties};

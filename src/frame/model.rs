@@ -8,7 +8,7 @@ use crate::error::{Error, Result};
 use serde::Serialize;
 
 /// Standard gravity, m/s2 (for self-weight).
-pub const GRAVITY: f64 = 9.80665;
+pub(crate) const GRAVITY: f64 = 9.80665;
 
 /// One member: a frame element between two nodes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
