@@ -111,8 +111,8 @@ impl Pattern {
                 if c == RESTRAINED {
                     continue;
                 }
-                for t in up_ptr[j]..diag {
-                    let i = up_idx[t] as usize;
+                for &i in &up_idx[up_ptr[j]..diag] {
+                    let i = i as usize;
                     row_idx.extend(
                         (0..6).map(|ki| dofs.index[6 * i + ki]).filter(|&r| r != RESTRAINED).map(|r| r as usize),
                     );
@@ -175,9 +175,8 @@ impl Pattern {
         for j in 0..self.n {
             let xj = x[j];
             let mut acc = 0.0;
-            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
-                let i = self.row_idx[p];
-                let v = values[p];
+            let range = self.col_ptr[j]..self.col_ptr[j + 1];
+            for (&i, &v) in self.row_idx[range.clone()].iter().zip(&values[range]) {
                 if i == j {
                     acc += v * xj;
                 } else {

@@ -138,10 +138,9 @@ impl PreparedFrame {
 fn mode_shape(dofs: &DofMap, v: &[f64], n_nodes: usize) -> Vec<[f64; 6]> {
     let mut shape = vec![[0.0; 6]; n_nodes];
     for (n, s) in shape.iter_mut().enumerate() {
-        for k in 0..6 {
-            let i = dofs.index[6 * n + k];
+        for (sk, &i) in s.iter_mut().zip(&dofs.index[6 * n..6 * n + 6]) {
             if i != RESTRAINED {
-                s[k] = v[i as usize];
+                *sk = v[i as usize];
             }
         }
     }

@@ -59,9 +59,7 @@ pub fn export_fe_model(result: &FrameResult, model_unit_m: f64) -> Result<Value>
             let mut per_node = std::collections::BTreeMap::<u32, [f64; 6]>::new();
             for l in &c.loads {
                 let e = per_node.entry(l.node).or_insert([0.0; 6]);
-                for k in 0..6 {
-                    e[k] += l.load[k];
-                }
+                e.iter_mut().zip(&l.load).for_each(|(a, b)| *a += b);
             }
             let loads: Vec<Value> = per_node.iter().map(|(n, f)| json!({"node": n, "load": f})).collect();
             json!({"name": c.name, "loads": loads})

@@ -107,7 +107,8 @@ impl Factor {
             return Err(singular(perm_fwd[index.min(n - 1)], mechanism));
         }
         let factor = Factor { symbolic, l_values, scale };
-        if let Some((i, _)) = factor.pivots().into_iter().enumerate().find(|&(_, d)| !(d > PIVOT_TOLERANCE)) {
+        if let Some((i, _)) = factor.pivots().into_iter().enumerate().find(|&(_, d)| d.is_nan() || d <= PIVOT_TOLERANCE)
+        {
             return Err(singular(perm_fwd[i], mechanism));
         }
         Ok(factor)
@@ -121,10 +122,10 @@ impl Factor {
             SymbolicCholeskyRaw::Simplicial(s) => {
                 let (cp, ri) = (s.col_ptr(), s.row_idx());
                 for (j, dj) in d.iter_mut().enumerate() {
-                    for p in cp[j]..cp[j + 1] {
-                        if ri[p] == j {
-                            *dj = self.l_values[p] * self.l_values[p];
-                        }
+                    let range = cp[j]..cp[j + 1];
+                    if let Some(p) = ri[range.clone()].iter().position(|&r| r == j) {
+                        let l = self.l_values[range.start + p];
+                        *dj = l * l;
                     }
                 }
             }
@@ -344,7 +345,7 @@ impl PreparedFrame {
             self.pattern.sym_mat_vec(&self.k_values, f, &mut ku);
             let mut r: Vec<f64> = rhs.iter().zip(&ku).map(|(a, b)| a - b).collect();
             let r_norm = r.iter().map(|v| v * v).sum::<f64>().sqrt();
-            if !(r_norm > 1e-14 * f_norm) {
+            if r_norm.is_nan() || r_norm <= 1e-14 * f_norm {
                 break;
             }
             self.factor.solve(&mut r);
@@ -434,7 +435,7 @@ impl PreparedFrame {
         let equilibrium_residual = if f_norm > 0.0 { res2.sqrt() / f_norm } else { res2.sqrt() };
         let denominator = scale2.sqrt() + f_norm;
         let backward = if denominator > 0.0 { res2.sqrt() / denominator } else { 0.0 };
-        if !(backward <= BACKWARD_ERROR_TOLERANCE) {
+        if backward.is_nan() || backward > BACKWARD_ERROR_TOLERANCE {
             return Err(Error::SingularFrame {
                 node: worst_dof / 6,
                 dof: worst_dof % 6,

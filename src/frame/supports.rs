@@ -135,7 +135,7 @@ pub fn place_supports(mesh: &TriMesh, spec: &SupportSpec, tolerance: f64) -> Res
                     .map(|&v| (v, (mesh.positions[v as usize] - p).norm()))
                     .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
                     .ok_or(Error::ClosedSurface)?;
-                if !(d <= tolerance) {
+                if d.is_nan() || d > tolerance {
                     return Err(Error::SupportOffGrid { index: i, distance: d, tolerance });
                 }
                 if let Some(j) = placed.iter().position(|s| s.node == node) {
@@ -210,9 +210,7 @@ pub fn check_rigid_body_restraint(model: &FrameModel) -> Result<()> {
         let nodes: Vec<usize> = (0..nn).filter(|&n| label[n] == part && connected[n]).collect();
         let mut c = [0.0; 3];
         for &n in &nodes {
-            for k in 0..3 {
-                c[k] += model.nodes[n][k] / nodes.len() as f64;
-            }
+            c.iter_mut().zip(&model.nodes[n]).for_each(|(a, b)| *a += b / nodes.len() as f64);
         }
         let size = nodes
             .iter()
