@@ -164,6 +164,26 @@ pub enum Error {
     // ---- lattice / grid / smooth ---------------------------------------------------------------
     // ---- frame ---------------------------------------------------------------------------------
     // ---- genome / optimize ---------------------------------------------------------------------
+    /// A gene's bounds, step or kind are inconsistent.
+    #[error("gene {index} `{gene}`: {reason}")]
+    InvalidGene {
+        /// The gene's name.
+        gene: String,
+        /// Its 0-based position in the gene vector.
+        index: usize,
+        /// What is wrong and how to fix it.
+        reason: String,
+    },
+    /// A saved history does not belong to this problem and these options (seed, population, operators).
+    #[error("cannot resume: generation {generation}, history row {row}: {reason}; resume with the seed, population and operator settings of the run that wrote the history")]
+    ResumeMismatch {
+        /// The generation where the replay diverged.
+        generation: usize,
+        /// The 0-based data row of the history.
+        row: usize,
+        /// What differs.
+        reason: String,
+    },
 }
 
 impl Error {
@@ -193,6 +213,9 @@ impl Error {
             Error::ClosedSurface => SG_ERR_CLOSED_SURFACE,
             Error::MultipleComponents { .. } => SG_ERR_MULTIPLE_COMPONENTS,
             Error::UnreferencedVertex { .. } => SG_ERR_UNREFERENCED_VERTEX,
+            // optimize
+            Error::InvalidGene { .. } => SG_ERR_INVALID_GENE,
+            Error::ResumeMismatch { .. } => SG_ERR_RESUME_MISMATCH,
         }
     }
 }

@@ -53,6 +53,10 @@ pub const SG_ERR_UNREFERENCED_VERTEX: i32 = 29;
 // ---- grid (90-109) ----
 // ---- frame (110-129) ----
 // ---- genome / optimize (130-149) ----
+/// A gene's bounds, step or kind are inconsistent (min > max, step <= 0, ...).
+pub const SG_ERR_INVALID_GENE: i32 = 130;
+/// A saved history does not match the problem or the run options it is resumed with.
+pub const SG_ERR_RESUME_MISMATCH: i32 = 131;
 
 /// The symbolic name of a status code, NUL-terminated (for `sg_status_name`).
 pub fn name(code: i32) -> &'static str {
@@ -79,6 +83,9 @@ pub fn name(code: i32) -> &'static str {
         SG_ERR_CLOSED_SURFACE => "SG_ERR_CLOSED_SURFACE\0",
         SG_ERR_MULTIPLE_COMPONENTS => "SG_ERR_MULTIPLE_COMPONENTS\0",
         SG_ERR_UNREFERENCED_VERTEX => "SG_ERR_UNREFERENCED_VERTEX\0",
+        // optimize
+        SG_ERR_INVALID_GENE => "SG_ERR_INVALID_GENE\0",
+        SG_ERR_RESUME_MISMATCH => "SG_ERR_RESUME_MISMATCH\0",
         // [status names]
         _ => "SG_UNKNOWN_STATUS\0",
     }

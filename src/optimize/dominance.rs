@@ -1,0 +1,174 @@
+//! Pareto ranking for NSGA-II (Deb, Pratap, Agarwal & Meyarivan, "A fast and elitist multiobjective
+//! genetic algorithm: NSGA-II", IEEE TEC 6(2), 2002): constrained domination (section VI), the fast
+//! non-dominated sort (section III-A) and the crowding distance (section III-B).
+
+use std::cmp::Ordering;
+
+/// The Pareto relation between two objective vectors (all minimised).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Relation {
+    /// The first is no worse in every objective and better in one.
+    Dominates,
+    /// The second dominates the first.
+    Dominated,
+    /// Neither dominates (including equal vectors).
+    Indifferent,
+}
+
+/// Pareto relation of `a` to `b` (minimisation).
+pub fn pareto_relation(a: &[f64], b: &[f64]) -> Relation {
+    let (mut a_better, mut b_better) = (false, false);
+    for (x, y) in a.iter().zip(b) {
+        if x < y {
+            a_better = true;
+        } else if y < x {
+            b_better = true;
+        }
+        if a_better && b_better {
+            return Relation::Indifferent;
+        }
+    }
+    match (a_better, b_better) {
+        (true, false) => Relation::Dominates,
+        (false, true) => Relation::Dominated,
+        _ => Relation::Indifferent,
+    }
+}
+
+/// Deb's constrained domination: a feasible design (violation 0) dominates an infeasible one; of two
+/// infeasible designs the one with the smaller total violation dominates; two feasible designs compare
+/// by Pareto dominance. `cv_*` are total constraint violations (`>= 0`, infinite for invalid designs).
+pub fn constrained_relation(a: &[f64], cv_a: f64, b: &[f64], cv_b: f64) -> Relation {
+    if cv_a == 0.0 && cv_b == 0.0 {
+        return pareto_relation(a, b);
+    }
+    match cv_a.partial_cmp(&cv_b) {
+        Some(Ordering::Less) => Relation::Dominates,
+        Some(Ordering::Greater) => Relation::Dominated,
+        _ => Relation::Indifferent,
+    }
+}
+
+/// Fast non-dominated sort under constrained domination. `objectives[i]` and `violations[i]` describe
+/// design `i`. Returns the fronts (front 0 = non-dominated), each a list of indices in ascending order.
+/// O(M N^2) comparisons (Deb et al. 2002, III-A). `violations` shorter than `objectives` count as 0.
+pub fn non_dominated_sort<O: AsRef<[f64]>>(objectives: &[O], violations: &[f64]) -> Vec<Vec<usize>> {
+    let n = objectives.len();
+    let cv = |i: usize| violations.get(i).copied().unwrap_or(0.0);
+    let mut dominated_by_me: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut domination_count = vec![0usize; n];
+    for i in 0..n {
+        for j in (i + 1)..n {
+            match constrained_relation(objectives[i].as_ref(), cv(i), objectives[j].as_ref(), cv(j)) {
+                Relation::Dominates => {
+                    dominated_by_me[i].push(j);
+                    domination_count[j] += 1;
+                }
+                Relation::Dominated => {
+                    dominated_by_me[j].push(i);
+                    domination_count[i] += 1;
+                }
+                Relation::Indifferent => {}
+            }
+        }
+    }
+    let mut fronts = Vec::new();
+    let mut current: Vec<usize> = (0..n).filter(|&i| domination_count[i] == 0).collect();
+    while !current.is_empty() {
+        let mut next = Vec::new();
+        for &i in &current {
+            for &j in &dominated_by_me[i] {
+                domination_count[j] -= 1;
+                if domination_count[j] == 0 {
+                    next.push(j);
+                }
+            }
+        }
+        next.sort_unstable();
+        fronts.push(std::mem::replace(&mut current, next));
+    }
+    fronts
+}
+
+/// Crowding distance of the members of one front (Deb et al. 2002, III-B): per objective, sort the front,
+/// give both extremes infinity and every inner member the gap between its neighbours divided by the
+/// objective's range; sum over objectives. An objective with zero (or non-finite) range adds nothing, not even
+/// the infinite extremes (as pymoo's `calc_crowding_distance`). Ties are broken by the
+/// position in `front`, so the result is deterministic. Returns one distance per member of `front`.
+pub fn crowding_distance<O: AsRef<[f64]>>(objectives: &[O], front: &[usize]) -> Vec<f64> {
+    let n = front.len();
+    let mut distance = vec![0.0; n];
+    if n == 0 {
+        return distance;
+    }
+    if n <= 2 {
+        return vec![f64::INFINITY; n];
+    }
+    let m = objectives[front[0]].as_ref().len();
+    let mut order: Vec<usize> = (0..n).collect();
+    for k in 0..m {
+        let value = |p: usize| objectives[front[p]].as_ref()[k];
+        order.sort_by(|&a, &b| value(a).total_cmp(&value(b)).then(a.cmp(&b)));
+        let range = value(order[n - 1]) - value(order[0]);
+        if range <= 0.0 || !range.is_finite() {
+            continue;
+        }
+        distance[order[0]] = f64::INFINITY;
+        distance[order[n - 1]] = f64::INFINITY;
+        for w in 1..n - 1 {
+            distance[order[w]] += (value(order[w + 1]) - value(order[w - 1])) / range;
+        }
+    }
+    distance
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relations() {
+        assert_eq!(pareto_relation(&[1.0, 1.0], &[2.0, 1.0]), Relation::Dominates);
+        assert_eq!(pareto_relation(&[2.0, 1.0], &[1.0, 1.0]), Relation::Dominated);
+        assert_eq!(pareto_relation(&[1.0, 2.0], &[2.0, 1.0]), Relation::Indifferent);
+        assert_eq!(pareto_relation(&[1.0, 2.0], &[1.0, 2.0]), Relation::Indifferent);
+        // Feasible beats infeasible whatever the objectives; smaller violation beats larger.
+        assert_eq!(constrained_relation(&[9.0], 0.0, &[0.0], 0.1), Relation::Dominates);
+        assert_eq!(constrained_relation(&[0.0], 0.5, &[9.0], 0.1), Relation::Dominated);
+        assert_eq!(constrained_relation(&[0.0], f64::INFINITY, &[9.0], 1e9), Relation::Dominated);
+        assert_eq!(constrained_relation(&[0.0], 0.2, &[9.0], 0.2), Relation::Indifferent);
+    }
+
+    #[test]
+    fn sort_hand_made_set() {
+        // 0 (1,5) 1 (2,3) 2 (4,1): front 0; 3 (3,4) dominated by 1; 4 (5,5) dominated by 3; 5 (2,3) = 1.
+        let pts = vec![vec![1.0, 5.0], vec![2.0, 3.0], vec![4.0, 1.0], vec![3.0, 4.0], vec![5.0, 5.0], vec![2.0, 3.0]];
+        let fronts = non_dominated_sort(&pts, &[]);
+        assert_eq!(fronts, vec![vec![0, 1, 2, 5], vec![3], vec![4]]);
+    }
+
+    #[test]
+    fn sort_puts_infeasible_behind_by_violation() {
+        let pts = vec![vec![0.0, 0.0], vec![5.0, 5.0], vec![6.0, 1.0], vec![-1.0, -1.0], vec![-2.0, -2.0]];
+        let cv = [0.3, 0.0, 0.0, 0.1, f64::INFINITY];
+        let fronts = non_dominated_sort(&pts, &cv);
+        assert_eq!(fronts, vec![vec![1, 2], vec![3], vec![0], vec![4]]);
+    }
+
+    #[test]
+    fn crowding_hand_made_front() {
+        // Front on a line: x = 0, 1, 3, 4 with y = 4 - x. Range 4 in both objectives.
+        let pts = vec![vec![3.0, 1.0], vec![0.0, 4.0], vec![1.0, 3.0], vec![4.0, 0.0]];
+        let d = crowding_distance(&pts, &[0, 1, 2, 3]);
+        assert!(d[1].is_infinite() && d[3].is_infinite());
+        // Member (1,3): neighbours x 0 and 3 -> 3/4 per objective -> 1.5; member (3,1): 3/4 * 2 = 1.5.
+        assert!((d[2] - 1.5).abs() < 1e-15);
+        assert!((d[0] - 1.5).abs() < 1e-15);
+        let d = crowding_distance(&pts, &[0, 2]);
+        assert!(d.iter().all(|v| v.is_infinite()));
+        // Zero range in an objective contributes nothing.
+        let flat = vec![vec![0.0, 1.0], vec![1.0, 1.0], vec![3.0, 1.0]];
+        let d = crowding_distance(&flat, &[0, 1, 2]);
+        assert!((d[1] - 1.0).abs() < 1e-15);
+    }
+}

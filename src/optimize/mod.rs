@@ -1,0 +1,27 @@
+//! Multi-objective optimisation, independent of what is optimised: the [`Problem`] interface (genes like
+//! Octopus sliders, minimised objectives, `g <= 0` constraints), NSGA-II ([`optimize`], [`resume`]),
+//! hypervolume, design picking, benchmark problems and the run outputs (CSV, JSON, SVG, progress bar).
+//!
+//! ```
+//! use shellgrid::optimize::{benchmarks, optimize, OptimizeOptions};
+//! let problem = benchmarks::benchmark("zdt1").unwrap();
+//! let opts = OptimizeOptions { population: 20, generations: 5, reference_point: Some(vec![1.1, 1.1]), ..Default::default() };
+//! let result = optimize(problem.as_ref(), &opts, |_| std::ops::ControlFlow::Continue(())).unwrap();
+//! assert_eq!(result.evaluations(), 100);
+//! assert!(result.final_hypervolume().unwrap() > 0.0);
+//! ```
+
+pub mod benchmarks;
+pub mod dominance;
+pub mod history;
+pub mod hypervolume;
+mod nsga2;
+mod operators;
+pub mod problem;
+pub mod rng;
+
+pub use history::{History, Record};
+pub use hypervolume::hypervolume;
+pub use nsga2::{optimize, resume, GenerationStats, OptimizeOptions, Progress, RunResult, StopReason};
+pub use operators::TournamentRule;
+pub use problem::{evaluate_batch, EvalStatus, Evaluation, GeneKind, GeneSpec, Problem};
