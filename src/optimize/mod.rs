@@ -17,11 +17,16 @@ pub mod history;
 pub mod hypervolume;
 mod nsga2;
 mod operators;
+pub mod output;
+pub mod picks;
 pub mod problem;
+pub mod progress;
 pub mod rng;
+pub mod svg;
 
 pub use history::{History, Record};
 pub use hypervolume::hypervolume;
 pub use nsga2::{optimize, resume, GenerationStats, OptimizeOptions, Progress, RunResult, StopReason};
 pub use operators::TournamentRule;
+pub use picks::{pick_designs, Pick, PickReason};
 pub use problem::{evaluate_batch, EvalStatus, Evaluation, GeneKind, GeneSpec, Problem};

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 mod common;
 // [subcommand modules]
+mod optimize;
 
 /// Structured triangular gridshells on free-form roofs.
 #[derive(Parser)]
@@ -17,12 +18,15 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     // [subcommands]
+    /// Multi-objective optimisation (NSGA-II) of a built-in benchmark.
+    Optimize(optimize::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: common::CliResult = match cli.command {
         // [dispatch]
+        Command::Optimize(args) => optimize::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,118 @@
+//! Run outputs, generic over any [`Problem`]: `pareto.csv` (the front), `history.csv` (every evaluation),
+//! `front.json` (problem, options, per-generation figures, front, picks), `pareto.svg` (see
+//! [`pareto_svg`](crate::optimize::svg::pareto_svg)) and a printable front table.
+
+use crate::error::{Error, Result};
+use crate::optimize::nsga2::{OptimizeOptions, RunResult};
+use crate::optimize::picks::Pick;
+use crate::optimize::problem::{EvalStatus, Problem};
+use crate::optimize::svg::pareto_svg;
+use serde_json::{json, Value};
+use std::path::Path;
+
+/// The label of the pick at front position `i`, if any.
+fn label_of(picks: &[Pick], i: usize) -> Option<&str> {
+    picks.iter().find(|p| p.index == i).map(|p| p.label.as_str())
+}
+
+/// `front.json`: the problem's declaration, the options, the outcome, per-generation statistics, every
+/// front member (with its history row and pick label) and the picks.
+pub fn front_json<P: Problem + ?Sized>(
+    problem: &P,
+    opts: &OptimizeOptions,
+    result: &RunResult,
+    picks: &[Pick],
+) -> Value {
+    let front: Vec<Value> = result
+        .front
+        .iter()
+        .enumerate()
+        .map(|(i, &row)| {
+            let r = &result.history.records[row];
+            json!({
+                "history_row": row,
+                "generation": r.generation,
+                "genes": r.genes,
+                "objectives": r.evaluation.objectives,
+                "constraints": r.evaluation.constraints,
+                "feasible": r.evaluation.is_feasible(),
+                "pick": label_of(picks, i),
+            })
+        })
+        .collect();
+    let picks: Vec<Value> = picks
+        .iter()
+        .map(|p| json!({"label": p.label, "front_index": p.index, "history_row": result.front[p.index], "reason": p.reason}))
+        .collect();
+    json!({
+        "genes": problem.genes(),
+        "objectives": problem.objective_names(),
+        "constraints": problem.constraint_names(),
+        "options": opts,
+        "stop_reason": result.stop_reason,
+        "evaluations": result.evaluations(),
+        "seconds": result.seconds,
+        "reference_point": result.reference_point,
+        "hypervolume": result.final_hypervolume(),
+        "generations": result.generations,
+        "front": front,
+        "picks": picks,
+    })
+}
+
+/// A plain-text table of the front, one row per design (sorted by objectives), with its pick label,
+/// history row, objectives and genes (the first 6 genes when there are more).
+pub fn front_table<P: Problem + ?Sized>(problem: &P, result: &RunResult, picks: &[Pick]) -> String {
+    const MAX_GENES: usize = 6;
+    let genes = problem.genes();
+    let shown = genes.len().min(MAX_GENES);
+    let mut header = vec!["pick".to_string(), "row".to_string()];
+    header.extend(problem.objective_names().iter().cloned());
+    header.extend(genes[..shown].iter().map(|g| g.name.clone()));
+    if genes.len() > shown {
+        header.push(format!("(+{} genes)", genes.len() - shown));
+    }
+    let mut rows = vec![header];
+    for (i, &row) in result.front.iter().enumerate() {
+        let r = &result.history.records[row];
+        let mut cells = vec![label_of(picks, i).unwrap_or("").to_string(), row.to_string()];
+        cells.extend(r.evaluation.objectives.iter().map(|v| format!("{v:.6}")));
+        cells.extend(r.genes[..shown].iter().map(|v| format!("{v:.4}")));
+        if r.evaluation.status == EvalStatus::Invalid || !r.evaluation.is_feasible() {
+            cells.push("infeasible".into());
+        }
+        rows.push(cells);
+    }
+    let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let widths: Vec<usize> =
+        (0..columns).map(|c| rows.iter().filter_map(|r| r.get(c)).map(String::len).max().unwrap_or(0)).collect();
+    let mut out = String::new();
+    for r in &rows {
+        let line: Vec<String> = r.iter().enumerate().map(|(c, cell)| format!("{cell:>w$}", w = widths[c])).collect();
+        out.push_str(line.join("  ").trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+fn write(path: &Path, text: &str) -> Result<()> {
+    std::fs::write(path, text).map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })
+}
+
+/// Writes `pareto.csv`, `history.csv`, `front.json` and `pareto.svg` into `dir` (created if missing).
+/// Errors: [`Error::Io`] naming the file.
+pub fn write_run<P: Problem + ?Sized>(
+    dir: &Path,
+    problem: &P,
+    opts: &OptimizeOptions,
+    result: &RunResult,
+    picks: &[Pick],
+) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::Io { path: dir.display().to_string(), reason: e.to_string() })?;
+    write(&dir.join("pareto.csv"), &result.history.csv_of(result.front.iter().copied()))?;
+    write(&dir.join("history.csv"), &result.history.to_csv())?;
+    let json = serde_json::to_string_pretty(&front_json(problem, opts, result, picks))
+        .map_err(|e| Error::invalid("front.json", e.to_string()))?;
+    write(&dir.join("front.json"), &json)?;
+    write(&dir.join("pareto.svg"), &pareto_svg(result, picks))
+}
