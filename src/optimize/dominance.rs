@@ -1,6 +1,7 @@
 //! Pareto ranking for NSGA-II (Deb, Pratap, Agarwal & Meyarivan, "A fast and elitist multiobjective
-//! genetic algorithm: NSGA-II", IEEE TEC 6(2), 2002): constrained domination (section VI), the fast
-//! non-dominated sort (section III-A) and the crowding distance (section III-B).
+//! genetic algorithm: NSGA-II", IEEE TEC 6(2), 2002): constrained domination (section VI), non-dominated
+//! sorting (section III-A; computed here by the faster ENS-BS, same fronts) and the crowding distance
+//! (section III-B).
 
 use std::cmp::Ordering;
 
@@ -49,43 +50,52 @@ pub fn constrained_relation(a: &[f64], cv_a: f64, b: &[f64], cv_b: f64) -> Relat
     }
 }
 
-/// Fast non-dominated sort under constrained domination. `objectives[i]` and `violations[i]` describe
-/// design `i`. Returns the fronts (front 0 = non-dominated), each a list of indices in ascending order.
-/// O(M N^2) comparisons (Deb et al. 2002, III-A). `violations` shorter than `objectives` count as 0.
+/// Non-dominated sort under constrained domination. `objectives[i]` and `violations[i]` describe design
+/// `i` (`violations` shorter than `objectives` count as 0). Returns the fronts (front 0 = non-dominated),
+/// each a list of indices in ascending order: the same fronts as Deb et al.'s fast non-dominated sort.
+///
+/// Feasible designs are sorted by the efficient non-dominated sort with binary search (ENS-BS, Zhang, Tian,
+/// Cheng & Jin, IEEE TEC 19(2), 2015): in lexicographic order a design can only be dominated by earlier
+/// ones, and "dominated by some member of front k" is monotone in k, so each design finds its front by
+/// binary search. Infeasible designs follow in fronts of equal total violation, ascending (under Deb's
+/// constrained domination two infeasible designs with equal violation are indifferent).
 pub fn non_dominated_sort<O: AsRef<[f64]>>(objectives: &[O], violations: &[f64]) -> Vec<Vec<usize>> {
-    let n = objectives.len();
     let cv = |i: usize| violations.get(i).copied().unwrap_or(0.0);
-    let mut dominated_by_me: Vec<Vec<usize>> = vec![Vec::new(); n];
-    let mut domination_count = vec![0usize; n];
-    for i in 0..n {
-        for j in (i + 1)..n {
-            match constrained_relation(objectives[i].as_ref(), cv(i), objectives[j].as_ref(), cv(j)) {
-                Relation::Dominates => {
-                    dominated_by_me[i].push(j);
-                    domination_count[j] += 1;
-                }
-                Relation::Dominated => {
-                    dominated_by_me[j].push(i);
-                    domination_count[i] += 1;
-                }
-                Relation::Indifferent => {}
-            }
-        }
+    let (feasible, mut infeasible): (Vec<usize>, Vec<usize>) = (0..objectives.len()).partition(|&i| cv(i) == 0.0);
+    let mut fronts = efficient_sort(objectives, feasible);
+    infeasible.sort_by(|&a, &b| cv(a).total_cmp(&cv(b)).then(a.cmp(&b)));
+    for group in infeasible.chunk_by(|&a, &b| cv(a) == cv(b)) {
+        fronts.push(group.to_vec());
     }
-    let mut fronts = Vec::new();
-    let mut current: Vec<usize> = (0..n).filter(|&i| domination_count[i] == 0).collect();
-    while !current.is_empty() {
-        let mut next = Vec::new();
-        for &i in &current {
-            for &j in &dominated_by_me[i] {
-                domination_count[j] -= 1;
-                if domination_count[j] == 0 {
-                    next.push(j);
-                }
-            }
+    for f in &mut fronts {
+        f.sort_unstable();
+    }
+    fronts
+}
+
+/// ENS-BS on the designs `members` (all feasible).
+fn efficient_sort<O: AsRef<[f64]>>(objectives: &[O], mut members: Vec<usize>) -> Vec<Vec<usize>> {
+    let f = |i: usize| objectives[i].as_ref();
+    members.sort_by(|&a, &b| {
+        f(a).iter()
+            .zip(f(b))
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(Ordering::Equal)
+            .then(a.cmp(&b))
+    });
+    let mut fronts: Vec<Vec<usize>> = Vec::new();
+    for p in members {
+        // q precedes p lexicographically, so q dominates p iff q <= p componentwise and q != p.
+        let dominated_by = |front: &Vec<usize>| {
+            front.iter().rev().any(|&q| f(q).iter().zip(f(p)).all(|(a, b)| a <= b) && f(q) != f(p))
+        };
+        let k = fronts.partition_point(dominated_by);
+        if k == fronts.len() {
+            fronts.push(vec![p]);
+        } else {
+            fronts[k].push(p);
         }
-        next.sort_unstable();
-        fronts.push(std::mem::replace(&mut current, next));
     }
     fronts
 }
@@ -153,6 +163,42 @@ mod tests {
         let cv = [0.3, 0.0, 0.0, 0.1, f64::INFINITY];
         let fronts = non_dominated_sort(&pts, &cv);
         assert_eq!(fronts, vec![vec![1, 2], vec![3], vec![0], vec![4]]);
+    }
+
+    #[test]
+    fn sort_matches_definition_on_random_sets_with_ties() {
+        // Reference: a design's front is 1 + the highest front of any design that dominates it.
+        let mut rng = crate::optimize::rng::Rng::from_seed(4);
+        for m in [2usize, 3, 4] {
+            for _ in 0..30 {
+                let n = 1 + rng.below(60);
+                let pts: Vec<Vec<f64>> = (0..n).map(|_| (0..m).map(|_| rng.below(6) as f64).collect()).collect();
+                let cv: Vec<f64> =
+                    (0..n).map(|_| if rng.uniform() < 0.2 { rng.below(3) as f64 } else { 0.0 }).collect();
+                let mut rank = vec![0usize; n];
+                let mut changed = true;
+                while changed {
+                    changed = false;
+                    for i in 0..n {
+                        for j in 0..n {
+                            let dominates = constrained_relation(&pts[j], cv[j], &pts[i], cv[i]) == Relation::Dominates;
+                            if dominates && rank[i] < rank[j] + 1 {
+                                rank[i] = rank[j] + 1;
+                                changed = true;
+                            }
+                        }
+                    }
+                }
+                let fronts = non_dominated_sort(&pts, &cv);
+                for (k, front) in fronts.iter().enumerate() {
+                    assert!(front.windows(2).all(|w| w[0] < w[1]));
+                    for &i in front {
+                        assert_eq!(rank[i], k, "m {m}: design {i} {:?} cv {}", pts[i], cv[i]);
+                    }
+                }
+                assert_eq!(fronts.iter().map(Vec::len).sum::<usize>(), n);
+            }
+        }
     }
 
     #[test]

@@ -23,6 +23,7 @@ use crate::optimize::problem::{evaluate_batch, validate_problem, GeneSpec, Probl
 use crate::optimize::rng::Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
+use std::hash::{BuildHasherDefault, Hasher};
 use std::ops::ControlFlow;
 use std::time::Instant;
 
@@ -277,6 +278,31 @@ fn key(x: &[f64]) -> Vec<u64> {
     x.iter().map(|v| v.to_bits()).collect()
 }
 
+/// A fast non-cryptographic hasher for gene keys (multiply–xorshift per 8 bytes; the set is only used for
+/// membership, never iterated, so its order cannot leak into results).
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        let h = self.0 ^ (self.0 >> 32);
+        h.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7CC1_B727_220A_95);
+    }
+}
+
+/// The set of gene keys already present.
+type KeySet = HashSet<Vec<u64>, BuildHasherDefault<KeyHasher>>;
+
 /// Draws one uniform design: continuous genes uniformly in their bounds, stepped genes uniformly among
 /// their grid values.
 fn random_design(genes: &[GeneSpec], rng: &mut Rng) -> Vec<f64> {
@@ -294,7 +320,7 @@ fn random_design(genes: &[GeneSpec], rng: &mut Rng) -> Vec<f64> {
 
 /// The initial population: `n` unique uniform designs (fewer if the gene space is smaller).
 fn sample_initial(genes: &[GeneSpec], n: usize, rng: &mut Rng) -> Vec<Vec<f64>> {
-    let mut seen = HashSet::new();
+    let mut seen = KeySet::with_capacity_and_hasher(2 * n, Default::default());
     let mut out = Vec::with_capacity(n);
     for _ in 0..MAX_MATING_ROUNDS {
         let need = n - out.len();
@@ -331,7 +357,8 @@ fn make_offspring(
             crowding: m.crowding,
         })
         .collect();
-    let mut seen: HashSet<Vec<u64>> = population.iter().map(|m| key(&history.records[m.record].genes)).collect();
+    let mut seen = KeySet::with_capacity_and_hasher(population.len() + 2 * n, Default::default());
+    seen.extend(population.iter().map(|m| key(&history.records[m.record].genes)));
     let mut out = Vec::with_capacity(n);
     for _ in 0..MAX_MATING_ROUNDS {
         let need = n - out.len();

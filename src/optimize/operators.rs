@@ -88,10 +88,20 @@ pub(crate) fn select_parents(
     winners.chunks_exact(2).map(|w| (w[0], w[1])).collect()
 }
 
+/// `x^e`, by repeated multiplication when `e` is a small integer (the default distribution indices make
+/// `eta + 1` integral; `powi` is several times faster than `powf` and as accurate for these exponents).
+fn pow(x: f64, e: f64) -> f64 {
+    if e.fract() == 0.0 && e.abs() <= 64.0 {
+        x.powi(e as i32)
+    } else {
+        x.powf(e)
+    }
+}
+
 /// The spread factor of bounded SBX for one child (pymoo's `calc_betaq`): `beta` measures the distance
 /// to the nearer bound relative to the parents' gap, `u` is uniform in [0, 1).
 fn sbx_betaq(beta: f64, eta: f64, u: f64) -> f64 {
-    let alpha = 2.0 - beta.powf(-(eta + 1.0));
+    let alpha = 2.0 - pow(beta, -(eta + 1.0));
     if u <= 1.0 / alpha {
         (u * alpha).powf(1.0 / (eta + 1.0))
     } else {
@@ -148,7 +158,7 @@ pub(crate) fn sbx(genes: &[GeneSpec], p1: &[f64], p2: &[f64], v: &Variation, rng
 /// `mutation_variable_probability` (and unequal bounds) moves by `deltaq * (xu - xl)`, clipped to bounds.
 pub(crate) fn polynomial_mutation(genes: &[GeneSpec], x: &mut [f64], v: &Variation, rng: &mut Rng) {
     let eta = v.eta_m;
-    let pow = 1.0 / (eta + 1.0);
+    let root = 1.0 / (eta + 1.0);
     for (g, xi) in genes.iter().zip(x.iter_mut()) {
         if rng.uniform() >= v.mutation_variable_probability || g.min == g.max {
             continue;
@@ -158,11 +168,11 @@ pub(crate) fn polynomial_mutation(genes: &[GeneSpec], x: &mut [f64], v: &Variati
         let d2 = (xu - *xi) / (xu - xl);
         let u = rng.uniform();
         let deltaq = if u <= 0.5 {
-            let val = 2.0 * u + (1.0 - 2.0 * u) * (1.0 - d1).powf(eta + 1.0);
-            val.powf(pow) - 1.0
+            let val = 2.0 * u + (1.0 - 2.0 * u) * pow(1.0 - d1, eta + 1.0);
+            val.powf(root) - 1.0
         } else {
-            let val = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * (1.0 - d2).powf(eta + 1.0);
-            1.0 - val.powf(pow)
+            let val = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * pow(1.0 - d2, eta + 1.0);
+            1.0 - val.powf(root)
         };
         *xi = (*xi + deltaq * (xu - xl)).clamp(xl, xu);
     }

@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Peer comparison: pymoo's NSGA-II vs `shellgrid optimize --benchmark` at the same budget and seeds.
+
+Usage (from the repository root):
+    pip install pymoo            # tested with pymoo 0.6.2
+    cargo build --release
+    python3 bench/nsga2_vs_pymoo.py [--seeds 1 2 3 4 5] [--population 100] [--generations 100]
+                                    [--shellgrid target/release/shellgrid] [--threads N]
+
+For each problem (ZDT1, ZDT2, ZDT3 with 30 variables; DTLZ2 with 12 variables and 3 objectives) and seed it
+runs pymoo's NSGA2 with its defaults (SBX eta 15 prob 0.9, PM eta 20, binary tournament, duplicate
+elimination) for `generations` generations of `population` (pymoo's n_gen counts the initial population,
+as shellgrid's --generations does), and shellgrid with the same numbers. Hypervolume of each final front
+with the reference point 1.1 per objective (pymoo's HV indicator for pymoo's front; shellgrid's own
+exact value for its front, cross-checked with pymoo's indicator on the front shellgrid writes). Times:
+pymoo's `res.exec_time`; shellgrid's internal optimiser time and the whole process wall time
+(start-up, output included). Prints one table with means over seeds and the ratios.
+"""
+
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from pymoo.algorithms.moo.nsga2 import NSGA2
+from pymoo.indicators.hv import HV
+from pymoo.optimize import minimize
+from pymoo.problems import get_problem
+
+PROBLEMS = {
+    "zdt1": lambda: get_problem("zdt1", n_var=30),
+    "zdt2": lambda: get_problem("zdt2", n_var=30),
+    "zdt3": lambda: get_problem("zdt3", n_var=30),
+    "dtlz2": lambda: get_problem("dtlz2", n_var=12, n_obj=3),
+}
+
+
+def run_pymoo(name, seed, population, generations):
+    problem = PROBLEMS[name]()
+    res = minimize(problem, NSGA2(pop_size=population), ("n_gen", generations), seed=seed, verbose=False)
+    hv = HV(ref_point=np.full(problem.n_obj, 1.1))(res.F)
+    return hv, res.exec_time
+
+
+def run_shellgrid(exe, name, seed, population, generations, threads):
+    with tempfile.TemporaryDirectory() as out:
+        cmd = [exe, "optimize", "--benchmark", name, "--seed", str(seed), "--population", str(population),
+               "--generations", str(generations), "--json", "-o", out]
+        if threads:
+            cmd += ["--threads", str(threads)]
+        t0 = time.perf_counter()
+        proc = subprocess.run(cmd, check=True, capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+        summary = json.loads(proc.stdout)
+        with open(os.path.join(out, "pareto.csv")) as f:
+            rows = list(csv.DictReader(f))
+        n_obj = 3 if name == "dtlz2" else 2
+        front = np.array([[float(r[f"f{k + 1}"]) for k in range(n_obj)] for r in rows])
+        hv_check = HV(ref_point=np.full(n_obj, 1.1))(front)
+    if abs(hv_check - summary["hypervolume"]) > 1e-9:
+        sys.exit(f"{name} seed {seed}: shellgrid HV {summary['hypervolume']} but pymoo's indicator gives {hv_check}")
+    return summary["hypervolume"], summary["seconds"], wall, summary["evaluations"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
+    ap.add_argument("--population", type=int, default=100)
+    ap.add_argument("--generations", type=int, default=100)
+    ap.add_argument("--shellgrid", default=os.path.join("target", "release", "shellgrid"))
+    ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--problems", nargs="+", default=list(PROBLEMS))
+    args = ap.parse_args()
+
+    header = (f"{'problem':8} {'pymoo HV':>10} {'shellgrid HV':>12} {'HV ratio':>8} {'pymoo s':>8} "
+              f"{'sg opt s':>9} {'sg proc s':>9} {'speed-up opt':>12} {'speed-up proc':>13}")
+    print(f"NSGA-II, population {args.population} x {args.generations} generations, seeds {args.seeds}, "
+          f"reference point 1.1; means over seeds")
+    print(header)
+    print("-" * len(header))
+    for name in args.problems:
+        p_hv, p_t, s_hv, s_t, s_wall = [], [], [], [], []
+        for seed in args.seeds:
+            hv, t = run_pymoo(name, seed, args.population, args.generations)
+            p_hv.append(hv)
+            p_t.append(t)
+            hv, t, wall, _ = run_shellgrid(args.shellgrid, name, seed, args.population, args.generations,
+                                           args.threads)
+            s_hv.append(hv)
+            s_t.append(t)
+            s_wall.append(wall)
+        m = statistics.mean
+        print(f"{name:8} {m(p_hv):10.5f} {m(s_hv):12.5f} {m(s_hv) / m(p_hv):8.4f} {m(p_t):8.3f} "
+              f"{m(s_t):9.4f} {m(s_wall):9.4f} {m(p_t) / m(s_t):11.0f}x {m(p_t) / m(s_wall):12.0f}x")
+        print(f"{'':8} pymoo HV per seed {['%.4f' % v for v in p_hv]}; shellgrid {['%.4f' % v for v in s_hv]}")
+
+
+if __name__ == "__main__":
+    main()
