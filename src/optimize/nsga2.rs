@@ -43,8 +43,9 @@ pub struct OptimizeOptions {
     pub generations: usize,
     /// Stop after this many evaluations (the last generation is cut short to fit); `None` = no limit.
     pub max_evaluations: Option<usize>,
-    /// Stop before starting a generation once this many seconds have passed (wall clock: a run stopped by
-    /// time is not reproducible in length; its history can still be resumed exactly). `None` = no limit.
+    /// Stop before starting a generation (after the initial one, which always runs) once this many seconds
+    /// have passed (wall clock: a run stopped by time is not reproducible in length; its history can still be
+    /// resumed exactly). `None` = no limit.
     pub time_limit_s: Option<f64>,
     /// Seed of the random streams.
     pub seed: u64,
@@ -296,7 +297,7 @@ impl Hasher for KeyHasher {
         }
     }
     fn write_u64(&mut self, v: u64) {
-        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7CC1_B727_220A_95);
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x517C_C1B7_2722_0A95);
     }
 }
 
@@ -478,7 +479,7 @@ where
             break;
         }
         let replaying = cursor < previous.len();
-        if let (false, Some(t)) = (replaying, opts.time_limit_s) {
+        if let (true, false, Some(t)) = (g > 0, replaying, opts.time_limit_s) {
             if start.elapsed().as_secs_f64() >= t {
                 stop_reason = StopReason::TimeLimit;
                 break;

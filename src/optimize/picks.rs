@@ -50,13 +50,12 @@ pub fn pick_designs<O: AsRef<[f64]>>(front: &[O], k: usize) -> Vec<Pick> {
     let mut picks: Vec<(usize, PickReason)> = Vec::new();
     let taken = |picks: &[(usize, PickReason)], i: usize| picks.iter().any(|p| p.0 == i);
 
+    let value = |i: usize, objective: usize| z[i][objective];
     for objective in 0..m {
-        let best = (0..n)
-            .min_by(|&a, &b| {
-                z[a][objective].total_cmp(&z[b][objective]).then(sum(a).total_cmp(&sum(b))).then(a.cmp(&b))
-            })
-            .expect("front is not empty");
-        if picks.len() < k && !taken(&picks, best) {
+        let best = (0..n).min_by(|&a, &b| {
+            value(a, objective).total_cmp(&value(b, objective)).then(sum(a).total_cmp(&sum(b))).then(a.cmp(&b))
+        });
+        if let Some(best) = best.filter(|&b| picks.len() < k && !taken(&picks, b)) {
             picks.push((best, PickReason::Extreme { objective }));
         }
     }

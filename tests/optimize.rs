@@ -1,0 +1,450 @@
+//! Integration tests of the optimiser: hypervolume against closed forms, determinism across thread
+//! counts, exact resume, constraints and invalid designs, quantisation, bad input, cancel, outputs, and
+//! the issue-7 bar against pymoo's NSGA-II (release mode).
+
+use shellgrid::optimize::benchmarks::{benchmark, Dtlz2, Tnk, Zdt, ZdtVariant};
+use shellgrid::optimize::output::{front_json, front_table, write_run};
+use shellgrid::optimize::rng::Rng;
+use shellgrid::optimize::{
+    evaluate_batch, hypervolume, optimize, pick_designs, resume, EvalStatus, Evaluation, GeneSpec, History,
+    OptimizeOptions, Problem, RunResult, StopReason,
+};
+use shellgrid::Error;
+use std::ops::ControlFlow;
+
+fn go(_: &shellgrid::optimize::Progress) -> ControlFlow<()> {
+    ControlFlow::Continue(())
+}
+
+fn small(seed: u64) -> OptimizeOptions {
+    OptimizeOptions {
+        population: 40,
+        generations: 30,
+        seed,
+        reference_point: Some(vec![1.1, 1.1]),
+        ..Default::default()
+    }
+}
+
+/// Bitwise equality of two runs' histories and fronts (NaN-safe).
+fn assert_same_run(a: &RunResult, b: &RunResult) {
+    assert_eq!(a.history.records.len(), b.history.records.len());
+    for (i, (x, y)) in a.history.records.iter().zip(&b.history.records).enumerate() {
+        let bits = |v: &[f64]| v.iter().map(|f| f.to_bits()).collect::<Vec<_>>();
+        assert_eq!(x.generation, y.generation, "row {i}");
+        assert_eq!(bits(&x.genes), bits(&y.genes), "row {i}");
+        assert_eq!(bits(&x.evaluation.objectives), bits(&y.evaluation.objectives), "row {i}");
+        assert_eq!(x.evaluation.status, y.evaluation.status, "row {i}");
+    }
+    assert_eq!(a.front, b.front);
+    assert_eq!(a.population, b.population);
+    let hv = |r: &RunResult| r.generations.iter().map(|g| g.hypervolume.map(f64::to_bits)).collect::<Vec<_>>();
+    assert_eq!(hv(a), hv(b));
+}
+
+// ---- hypervolume ----------------------------------------------------------------------------------
+
+#[test]
+fn hypervolume_of_zdt1_analytic_front_matches_closed_form() {
+    // f2 = 1 - sqrt(f1) on [0, 1], reference (1.1, 1.1): HV = int_0^1 (0.1 + sqrt x) dx + 0.1 * 1.1.
+    let exact = 0.1 + 2.0 / 3.0 + 0.11;
+    let n = 100_000;
+    let front: Vec<Vec<f64>> = (0..=n)
+        .map(|i| {
+            let x = i as f64 / n as f64;
+            vec![x, 1.0 - x.sqrt()]
+        })
+        .collect();
+    let hv = hypervolume(&front, &[1.1, 1.1]).unwrap();
+    assert!(hv < exact && exact - hv < 1e-3, "{hv} vs {exact}");
+    assert!((exact - 0.876_666_666).abs() < 1e-6);
+}
+
+#[test]
+fn hypervolume_of_dtlz2_sampled_sphere_approaches_closed_form() {
+    // Front: unit sphere's positive orthant; reference 1.1: HV = 1.1^3 - pi / 6.
+    let exact = 1.1f64.powi(3) - std::f64::consts::PI / 6.0;
+    let k = 60;
+    let mut front = Vec::new();
+    for i in 0..=k {
+        for j in 0..=k {
+            let (a, b) =
+                (i as f64 / k as f64 * std::f64::consts::FRAC_PI_2, j as f64 / k as f64 * std::f64::consts::FRAC_PI_2);
+            front.push(vec![a.cos() * b.cos(), a.cos() * b.sin(), a.sin()]);
+        }
+    }
+    let hv = hypervolume(&front, &[1.1; 3]).unwrap();
+    assert!(hv < exact && exact - hv < 0.03, "{hv} vs {exact}");
+}
+
+#[test]
+fn three_d_hypervolume_agrees_with_monte_carlo() {
+    let mut rng = Rng::from_seed(21);
+    let pts: Vec<Vec<f64>> = (0..60)
+        .map(|_| {
+            let (a, b) = (rng.uniform(), rng.uniform());
+            vec![a, b, (1.0 - a * b).max(0.0) * rng.uniform()]
+        })
+        .collect();
+    let hv = hypervolume(&pts, &[1.0; 3]).unwrap();
+    let samples = 400_000;
+    let hits = (0..samples)
+        .filter(|_| {
+            let q = [rng.uniform(), rng.uniform(), rng.uniform()];
+            pts.iter().any(|p| p.iter().zip(&q).all(|(a, b)| a <= b))
+        })
+        .count();
+    let p = hits as f64 / samples as f64;
+    let sigma = (p * (1.0 - p) / samples as f64).sqrt();
+    assert!((hv - p).abs() < 5.0 * sigma, "exact {hv} vs Monte Carlo {p} +- {sigma}");
+}
+
+// ---- determinism and resume -------------------------------------------------------------------------
+
+#[test]
+fn same_seed_same_run_on_one_and_two_threads() {
+    let problem = Zdt::new(ZdtVariant::Zdt1, 30).unwrap();
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| optimize(&problem, &small(3), go).unwrap())
+    };
+    let (one, two) = (run(1), run(2));
+    assert_same_run(&one, &two);
+    assert_eq!(one.evaluations(), 40 * 30);
+    let other_seed = optimize(&problem, &small(4), go).unwrap();
+    assert_ne!(one.history.records[0].genes, other_seed.history.records[0].genes);
+}
+
+#[test]
+fn resume_after_fewer_generations_equals_uninterrupted_run() {
+    let problem = Zdt::new(ZdtVariant::Zdt2, 30).unwrap();
+    let full = optimize(&problem, &small(5), go).unwrap();
+    let part = optimize(&problem, &OptimizeOptions { generations: 12, ..small(5) }, go).unwrap();
+    assert_eq!(part.history.generations(), 12);
+    // Through the CSV file form, as the CLI resumes.
+    let saved = History::from_csv(&part.history.to_csv(), &problem).unwrap();
+    assert_eq!(saved, part.history);
+    let mut fresh_evaluations = 0;
+    let resumed = resume(&problem, &small(5), &saved, |p| {
+        fresh_evaluations = p.stats.evaluations;
+        ControlFlow::Continue(())
+    })
+    .unwrap();
+    assert_same_run(&full, &resumed);
+    assert_eq!(fresh_evaluations, full.evaluations());
+}
+
+#[test]
+fn resume_after_cancel_and_after_budget_cut_mid_generation() {
+    let problem = Dtlz2::new(12, 3).unwrap();
+    let opts = OptimizeOptions { reference_point: Some(vec![1.1; 3]), ..small(8) };
+    let full = optimize(&problem, &opts, go).unwrap();
+    let cancelled = optimize(&problem, &opts, |p| {
+        if p.stats.generation == 6 {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    })
+    .unwrap();
+    assert_eq!(cancelled.stop_reason, StopReason::Cancelled);
+    assert_eq!(cancelled.generations.len(), 7);
+    assert_same_run(&full, &resume(&problem, &opts, &cancelled.history, go).unwrap());
+
+    // 555 = 13 generations of 40 + 35 of the 14th: resume must evaluate only the 5 missing designs.
+    let cut = optimize(&problem, &OptimizeOptions { max_evaluations: Some(555), ..opts.clone() }, go).unwrap();
+    assert_eq!(cut.stop_reason, StopReason::Evaluations);
+    assert_eq!(cut.evaluations(), 555);
+    assert_same_run(&full, &resume(&problem, &opts, &cut.history, go).unwrap());
+    // A smaller budget on resume gives the same as an uninterrupted run with that budget.
+    let short = OptimizeOptions { max_evaluations: Some(300), ..opts.clone() };
+    assert_same_run(&optimize(&problem, &short, go).unwrap(), &resume(&problem, &short, &cut.history, go).unwrap());
+}
+
+#[test]
+fn resume_with_other_settings_or_problem_is_refused() {
+    let problem = Zdt::new(ZdtVariant::Zdt1, 30).unwrap();
+    let part = optimize(&problem, &OptimizeOptions { generations: 5, ..small(1) }, go).unwrap();
+    let e = resume(&problem, &small(2), &part.history, go).unwrap_err();
+    assert!(matches!(e, Error::ResumeMismatch { generation: 0, row: 0, .. }), "{e}");
+    let e = resume(&problem, &OptimizeOptions { population: 30, ..small(1) }, &part.history, go).unwrap_err();
+    assert!(matches!(e, Error::ResumeMismatch { .. }), "{e}");
+    let other = Zdt::new(ZdtVariant::Zdt1, 10).unwrap();
+    assert!(matches!(History::from_csv(&part.history.to_csv(), &other), Err(Error::Parse { line: 1, .. })));
+    assert!(matches!(resume(&other, &small(1), &part.history, go), Err(Error::ResumeMismatch { .. })));
+    let broken = part.history.to_csv().replace(",ok,", ",maybe,");
+    assert!(matches!(History::from_csv(&broken, &problem), Err(Error::Parse { line: 2, .. })));
+}
+
+// ---- constraints, invalid designs, quantisation ------------------------------------------------------
+
+#[test]
+fn tnk_front_is_feasible_and_on_the_constraint_boundary() {
+    let problem = Tnk::default();
+    let opts = OptimizeOptions { population: 100, generations: 100, seed: 2, ..Default::default() };
+    let result = optimize(&problem, &opts, go).unwrap();
+    let infeasible = result.history.records.iter().filter(|r| !r.evaluation.is_feasible()).count();
+    assert!(infeasible > 50, "the constraints must matter: {infeasible} infeasible evaluations");
+    assert!(result.front.len() >= 60, "front of {}", result.front.len());
+    for r in result.front_records() {
+        assert!(r.evaluation.is_feasible());
+        // Optimal TNK designs lie on the wavy constraint g1 = 0.
+        assert!(r.evaluation.constraints[0] > -0.05, "{:?}", r.evaluation);
+    }
+    // Reference point derived from the first feasible generation, HV grows.
+    let hv: Vec<f64> = result.generations.iter().filter_map(|g| g.hypervolume).collect();
+    assert!(hv.len() >= 90 && hv.last().unwrap() > &hv[0]);
+}
+
+/// ZDT1 on which designs with x1 > 0.6 cannot be "generated" and x1 in (0.3, 0.31) makes the problem panic.
+struct Fragile(Zdt);
+
+impl Problem for Fragile {
+    fn genes(&self) -> &[GeneSpec] {
+        self.0.genes()
+    }
+    fn objective_names(&self) -> &[String] {
+        self.0.objective_names()
+    }
+    fn constraint_names(&self) -> &[String] {
+        self.0.constraint_names()
+    }
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        if x[0] > 0.3 && x[0] < 0.31 {
+            panic!("simulated bug");
+        }
+        if x[0] > 0.6 {
+            return Evaluation::invalid(2, 0, "grid does not fit the surface");
+        }
+        self.0.evaluate(x)
+    }
+}
+
+#[test]
+fn invalid_and_panicking_designs_never_reach_the_front() {
+    let problem = Fragile(Zdt::new(ZdtVariant::Zdt1, 30).unwrap());
+    let result = optimize(&problem, &small(6), go).unwrap();
+    let invalid: Vec<_> =
+        result.history.records.iter().filter(|r| r.evaluation.status == EvalStatus::Invalid).collect();
+    assert!(invalid.iter().any(|r| r.evaluation.message.contains("does not fit")));
+    assert!(invalid.iter().any(|r| r.evaluation.message.contains("panicked")));
+    assert!(!result.front.is_empty());
+    for r in result.front_records() {
+        assert_eq!(r.evaluation.status, EvalStatus::Ok);
+        assert!(r.genes[0] <= 0.6);
+    }
+}
+
+/// Two stepped reals and one integer; objectives a simple convex pair.
+struct Stepped {
+    genes: Vec<GeneSpec>,
+    names: Vec<String>,
+}
+
+impl Stepped {
+    fn new(genes: Vec<GeneSpec>) -> Self {
+        Stepped { genes, names: vec!["a".into(), "b".into()] }
+    }
+}
+
+impl Problem for Stepped {
+    fn genes(&self) -> &[GeneSpec] {
+        &self.genes
+    }
+    fn objective_names(&self) -> &[String] {
+        &self.names
+    }
+    fn constraint_names(&self) -> &[String] {
+        &[]
+    }
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        let s: f64 = x.iter().sum();
+        Evaluation::ok(vec![s, x.iter().map(|v| (v - 3.0).powi(2)).sum()], vec![])
+    }
+}
+
+#[test]
+fn genes_stay_on_their_steps_and_designs_are_unique() {
+    let problem = Stepped::new(vec![
+        GeneSpec::stepped("l", 1800.0, 2000.0, 25.0),
+        GeneSpec::stepped("angle", 0.0, 60.0, 0.5),
+        GeneSpec::integer("iterations", 0, 20),
+    ]);
+    let opts = OptimizeOptions { population: 30, generations: 20, seed: 9, ..Default::default() };
+    let result = optimize(&problem, &opts, go).unwrap();
+    for r in &result.history.records {
+        assert_eq!(((r.genes[0] - 1800.0) / 25.0).fract(), 0.0, "{:?}", r.genes);
+        assert_eq!((r.genes[1] / 0.5).fract(), 0.0, "{:?}", r.genes);
+        assert_eq!(r.genes[2].fract(), 0.0);
+        assert!((1800.0..=2000.0).contains(&r.genes[0]) && (0.0..=20.0).contains(&r.genes[2]));
+    }
+    // Within a generation no design repeats.
+    for g in 0..result.history.generations() {
+        let mut keys: Vec<Vec<u64>> = result
+            .history
+            .records
+            .iter()
+            .filter(|r| r.generation == g)
+            .map(|r| r.genes.iter().map(|v| v.to_bits()).collect())
+            .collect();
+        let n = keys.len();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), n, "duplicate in generation {g}");
+    }
+}
+
+#[test]
+fn a_tiny_gene_space_is_exhausted_without_error() {
+    let problem = Stepped::new(vec![GeneSpec::integer("n", 0, 4), GeneSpec::choice("c", 2)]);
+    let opts = OptimizeOptions { population: 20, generations: 50, ..Default::default() };
+    let result = optimize(&problem, &opts, go).unwrap();
+    // 10 designs exist; all are found in the initial population, then nothing new can be made.
+    assert_eq!(result.evaluations(), 10);
+    assert_eq!(result.stop_reason, StopReason::Exhausted);
+}
+
+// ---- bad input, options, cancel ----------------------------------------------------------------------
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let bad_gene = Stepped::new(vec![GeneSpec::real("x", 2.0, 1.0)]);
+    assert!(matches!(optimize(&bad_gene, &OptimizeOptions::default(), go), Err(Error::InvalidGene { index: 0, .. })));
+    let nan_gene = Stepped::new(vec![GeneSpec::real("ok", 0.0, 1.0), GeneSpec::real("x", f64::NAN, 1.0)]);
+    assert!(matches!(optimize(&nan_gene, &OptimizeOptions::default(), go), Err(Error::NonFinite { index: 1, .. })));
+    let none = Stepped::new(vec![]);
+    assert!(matches!(optimize(&none, &OptimizeOptions::default(), go), Err(Error::InvalidArgument { .. })));
+    let zdt = Zdt::new(ZdtVariant::Zdt1, 5).unwrap();
+    for opts in [
+        OptimizeOptions { population: 0, ..Default::default() },
+        OptimizeOptions { population: 1, ..Default::default() },
+        OptimizeOptions { generations: 0, ..Default::default() },
+        OptimizeOptions { max_evaluations: Some(0), ..Default::default() },
+        OptimizeOptions { crossover_probability: 1.5, ..Default::default() },
+        OptimizeOptions { mutation_probability: Some(-0.1), ..Default::default() },
+        OptimizeOptions { eta_c: -1.0, ..Default::default() },
+        OptimizeOptions { time_limit_s: Some(0.0), ..Default::default() },
+        OptimizeOptions { reference_point: Some(vec![1.1]), ..Default::default() },
+    ] {
+        let e = optimize(&zdt, &opts, go).unwrap_err();
+        assert!(matches!(e, Error::InvalidArgument { .. }), "{opts:?}: {e}");
+    }
+    let e = optimize(&zdt, &OptimizeOptions { eta_m: f64::NAN, ..Default::default() }, go).unwrap_err();
+    assert!(matches!(e, Error::NonFinite { .. }));
+    assert!(Zdt::new(ZdtVariant::Zdt1, 1).is_err());
+    assert!(matches!(benchmark("zdt7"), Err(Error::UnknownName { .. })));
+}
+
+#[test]
+fn odd_population_makes_that_many_children_per_generation() {
+    let zdt = Zdt::new(ZdtVariant::Zdt1, 5).unwrap();
+    let result = optimize(&zdt, &OptimizeOptions { population: 7, generations: 9, ..small(1) }, go).unwrap();
+    assert_eq!(result.evaluations(), 63);
+    assert_eq!(result.population.len(), 7);
+    for g in 0..9 {
+        assert_eq!(result.history.records.iter().filter(|r| r.generation == g).count(), 7);
+    }
+}
+
+#[test]
+fn callback_cancel_and_time_limit_stop_the_run() {
+    let zdt = Zdt::new(ZdtVariant::Zdt3, 30).unwrap();
+    let mut seen = Vec::new();
+    let result = optimize(&zdt, &small(2), |p| {
+        seen.push(p.stats.generation);
+        if p.stats.generation == 3 {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    })
+    .unwrap();
+    assert_eq!(seen, vec![0, 1, 2, 3]);
+    assert_eq!(result.stop_reason, StopReason::Cancelled);
+    assert_eq!(result.evaluations(), 4 * 40);
+    let timed = optimize(&zdt, &OptimizeOptions { time_limit_s: Some(1e-9), ..small(2) }, go).unwrap();
+    assert_eq!(timed.stop_reason, StopReason::TimeLimit);
+    assert_eq!(timed.evaluations(), 40);
+}
+
+#[test]
+fn batch_evaluation_is_ordered_and_checks_lengths() {
+    let zdt = Zdt::new(ZdtVariant::Zdt1, 3).unwrap();
+    let rows: Vec<Vec<f64>> = (0..50).map(|i| vec![i as f64 / 50.0, 0.1, 0.2]).chain([vec![0.5]]).collect();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let evals = pool.install(|| evaluate_batch(&zdt, &rows));
+    for (i, e) in evals.iter().take(50).enumerate() {
+        assert_eq!(e.objectives[0], i as f64 / 50.0);
+    }
+    assert_eq!(evals[50].status, EvalStatus::Invalid);
+    assert!(evals[50].message.contains("1 values"));
+}
+
+// ---- outputs ----------------------------------------------------------------------------------------
+
+#[test]
+fn outputs_are_written_and_read_back() {
+    let problem = Zdt::new(ZdtVariant::Zdt1, 30).unwrap();
+    let opts = small(1);
+    let result = optimize(&problem, &opts, go).unwrap();
+    let picks = pick_designs(&result.front_objectives(), 8);
+    assert_eq!(picks.len(), 8);
+    let dir = std::env::temp_dir().join(format!("shellgrid-optimize-test-{}", std::process::id()));
+    write_run(&dir, &problem, &opts, &result, &picks).unwrap();
+    let history = std::fs::read_to_string(dir.join("history.csv")).unwrap();
+    assert_eq!(History::from_csv(&history, &problem).unwrap(), result.history);
+    let pareto = std::fs::read_to_string(dir.join("pareto.csv")).unwrap();
+    assert_eq!(pareto.lines().count(), result.front.len() + 1);
+    assert!(pareto.starts_with("generation,x1,"));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("front.json")).unwrap()).unwrap();
+    assert_eq!(json["front"].as_array().unwrap().len(), result.front.len());
+    assert_eq!(json["picks"][0]["label"], "A1");
+    assert_eq!(json["picks"][2]["reason"]["kind"], "knee");
+    let options: OptimizeOptions = serde_json::from_value(json["options"].clone()).unwrap();
+    assert_eq!(options, opts);
+    let direct = front_json(&problem, &opts, &result, &picks);
+    assert_eq!(json["picks"], direct["picks"]);
+    assert_eq!(json["evaluations"], 1200);
+    assert_eq!(json["generations"].as_array().unwrap().len(), 30);
+    let svg = std::fs::read_to_string(dir.join("pareto.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert!(svg.contains(">A8</text>"));
+    assert_eq!(svg.matches("<circle").count(), result.evaluations() + result.front.len() + 8);
+    let table = front_table(&problem, &result, &picks);
+    assert_eq!(table.lines().count(), result.front.len() + 1);
+    assert!(table.contains("A1") && table.contains("(+24 genes)"));
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(matches!(
+        write_run(std::path::Path::new("/dev/null/x"), &problem, &opts, &result, &picks),
+        Err(Error::Io { .. })
+    ));
+}
+
+// ---- the issue-7 bar --------------------------------------------------------------------------------
+
+/// pymoo 0.6.2 NSGA2 (defaults), population 100, 100 generations, seeds 1-5, reference 1.1: mean final
+/// hypervolume, measured with `bench/nsga2_vs_pymoo.py` (per-seed spread in BENCHMARKS.md).
+const PYMOO_MEAN_HV: [(&str, f64); 4] = [("zdt1", 0.84873), ("zdt2", 0.49268), ("zdt3", 1.29702), ("dtlz2", 0.69657)];
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "the pymoo bar runs in release mode: cargo test --release --test optimize")]
+fn mean_hypervolume_matches_pymoo_at_the_same_budget() {
+    for (name, pymoo) in PYMOO_MEAN_HV {
+        let problem = benchmark(name).unwrap();
+        let n_obj = problem.objective_names().len();
+        let hv: Vec<f64> = (1..=5)
+            .map(|seed| {
+                let opts = OptimizeOptions { seed, reference_point: Some(vec![1.1; n_obj]), ..Default::default() };
+                optimize(problem.as_ref(), &opts, go).unwrap().final_hypervolume().unwrap()
+            })
+            .collect();
+        let mean = hv.iter().sum::<f64>() / 5.0;
+        // Tolerance: pymoo's own per-seed spread is 0.008 (ZDT1) to 0.024 (ZDT2); the standard error of a
+        // 5-seed mean is about a third of that, so 1% of the value is a fair "not worse than pymoo".
+        assert!(mean >= pymoo * 0.99, "{name}: mean HV {mean} ({hv:?}) below pymoo's {pymoo}");
+    }
+}
