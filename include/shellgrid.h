@@ -123,6 +123,16 @@
 #define SG_ERR_UNREFERENCED_VERTEX 29
 
 /**
+ * A gene's bounds, step or kind are inconsistent (min > max, step <= 0, ...).
+ */
+#define SG_ERR_INVALID_GENE 130
+
+/**
+ * A saved history does not match the problem or the run options it is resumed with.
+ */
+#define SG_ERR_RESUME_MISMATCH 131
+
+/**
  * Summary of a valid mesh, filled by `sg_mesh_validate`.
  */
 typedef struct SgMeshInfo {

@@ -5,9 +5,9 @@
 //! ```
 //! use shellgrid::optimize::{benchmarks, optimize, OptimizeOptions};
 //! let problem = benchmarks::benchmark("zdt1").unwrap();
-//! let opts = OptimizeOptions { population: 20, generations: 5, reference_point: Some(vec![1.1, 1.1]), ..Default::default() };
+//! let opts = OptimizeOptions { population: 40, generations: 50, reference_point: Some(vec![1.1, 1.1]), ..Default::default() };
 //! let result = optimize(problem.as_ref(), &opts, |_| std::ops::ControlFlow::Continue(())).unwrap();
-//! assert_eq!(result.evaluations(), 100);
+//! assert_eq!(result.evaluations(), 2000);
 //! assert!(result.final_hypervolume().unwrap() > 0.0);
 //! ```
 

@@ -301,8 +301,10 @@ impl Hasher for KeyHasher {
     }
 }
 
-/// The set of gene keys already present.
-type KeySet = HashSet<Vec<u64>, BuildHasherDefault<KeyHasher>>;
+/// An empty set of gene keys with room for `capacity` keys.
+fn key_set(capacity: usize) -> HashSet<Vec<u64>, BuildHasherDefault<KeyHasher>> {
+    HashSet::with_capacity_and_hasher(capacity, BuildHasherDefault::default())
+}
 
 /// Draws one uniform design: continuous genes uniformly in their bounds, stepped genes uniformly among
 /// their grid values.
@@ -321,7 +323,7 @@ fn random_design(genes: &[GeneSpec], rng: &mut Rng) -> Vec<f64> {
 
 /// The initial population: `n` unique uniform designs (fewer if the gene space is smaller).
 fn sample_initial(genes: &[GeneSpec], n: usize, rng: &mut Rng) -> Vec<Vec<f64>> {
-    let mut seen = KeySet::with_capacity_and_hasher(2 * n, Default::default());
+    let mut seen = key_set(2 * n);
     let mut out = Vec::with_capacity(n);
     for _ in 0..MAX_MATING_ROUNDS {
         let need = n - out.len();
@@ -358,7 +360,7 @@ fn make_offspring(
             crowding: m.crowding,
         })
         .collect();
-    let mut seen = KeySet::with_capacity_and_hasher(population.len() + 2 * n, Default::default());
+    let mut seen = key_set(population.len() + 2 * n);
     seen.extend(population.iter().map(|m| key(&history.records[m.record].genes)));
     let mut out = Vec::with_capacity(n);
     for _ in 0..MAX_MATING_ROUNDS {
