@@ -12,15 +12,17 @@ runs pymoo's NSGA2 with its defaults (SBX eta 15 prob 0.9, PM eta 20, binary tou
 elimination) for `generations` generations of `population` (pymoo's n_gen counts the initial population,
 as shellgrid's --generations does), and shellgrid with the same numbers. Hypervolume of each final front
 with the reference point 1.1 per objective (pymoo's HV indicator for pymoo's front; shellgrid's own
-exact value for its front, cross-checked with pymoo's indicator on the front shellgrid writes). Times:
-pymoo's `res.exec_time`; shellgrid's internal optimiser time and the whole process wall time
-(start-up, output included). Prints one table with means over seeds and the ratios.
+exact value for its front, cross-checked with pymoo's indicator on the pareto.csv of a second, untimed
+run with -o). Times: wall clock and CPU time (the CPU time is the fairer figure on a loaded machine):
+pymoo's `minimize` call (wall, and process CPU time), shellgrid's whole process (start-up, JSON output;
+wall, and the child's CPU time from getrusage). Prints one table with means over seeds and the ratios.
 """
 
 import argparse
 import csv
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -43,29 +45,37 @@ PROBLEMS = {
 
 def run_pymoo(name, seed, population, generations):
     problem = PROBLEMS[name]()
+    t0, c0 = time.perf_counter(), time.process_time()
     res = minimize(problem, NSGA2(pop_size=population), ("n_gen", generations), seed=seed, verbose=False)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     hv = HV(ref_point=np.full(problem.n_obj, 1.1))(res.F)
-    return hv, res.exec_time
+    return hv, wall, cpu
+
+
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def run_shellgrid(exe, name, seed, population, generations, threads):
+    cmd = [exe, "optimize", "--benchmark", name, "--seed", str(seed), "--population", str(population),
+           "--generations", str(generations), "--json"]
+    if threads:
+        cmd += ["--threads", str(threads)]
+    t0, c0 = time.perf_counter(), children_cpu()
+    proc = subprocess.run(cmd, check=True, capture_output=True, text=True)
+    wall, cpu = time.perf_counter() - t0, children_cpu() - c0
+    summary = json.loads(proc.stdout)
     with tempfile.TemporaryDirectory() as out:
-        cmd = [exe, "optimize", "--benchmark", name, "--seed", str(seed), "--population", str(population),
-               "--generations", str(generations), "--json", "-o", out]
-        if threads:
-            cmd += ["--threads", str(threads)]
-        t0 = time.perf_counter()
-        proc = subprocess.run(cmd, check=True, capture_output=True, text=True)
-        wall = time.perf_counter() - t0
-        summary = json.loads(proc.stdout)
+        subprocess.run(cmd + ["-o", out], check=True, capture_output=True, text=True)
         with open(os.path.join(out, "pareto.csv")) as f:
             rows = list(csv.DictReader(f))
-        n_obj = 3 if name == "dtlz2" else 2
-        front = np.array([[float(r[f"f{k + 1}"]) for k in range(n_obj)] for r in rows])
-        hv_check = HV(ref_point=np.full(n_obj, 1.1))(front)
+    n_obj = 3 if name == "dtlz2" else 2
+    front = np.array([[float(r[f"f{k + 1}"]) for k in range(n_obj)] for r in rows])
+    hv_check = HV(ref_point=np.full(n_obj, 1.1))(front)
     if abs(hv_check - summary["hypervolume"]) > 1e-9:
         sys.exit(f"{name} seed {seed}: shellgrid HV {summary['hypervolume']} but pymoo's indicator gives {hv_check}")
-    return summary["hypervolume"], summary["seconds"], wall, summary["evaluations"]
+    return summary["hypervolume"], wall, cpu
 
 
 def main():
@@ -78,27 +88,32 @@ def main():
     ap.add_argument("--problems", nargs="+", default=list(PROBLEMS))
     args = ap.parse_args()
 
-    header = (f"{'problem':8} {'pymoo HV':>10} {'shellgrid HV':>12} {'HV ratio':>8} {'pymoo s':>8} "
-              f"{'sg opt s':>9} {'sg proc s':>9} {'speed-up opt':>12} {'speed-up proc':>13}")
+    header = (f"{'problem':8} {'pymoo HV':>9} {'sg HV':>9} {'HV ratio':>8} {'pymoo wall':>10} {'sg wall':>8} "
+              f"{'wall x':>7} {'pymoo CPU':>9} {'sg CPU':>8} {'CPU x':>6}")
     print(f"NSGA-II, population {args.population} x {args.generations} generations, seeds {args.seeds}, "
-          f"reference point 1.1; means over seeds")
+          f"reference point 1.1; means over seeds; times in seconds (shellgrid: whole process)")
     print(header)
     print("-" * len(header))
+    details = []
     for name in args.problems:
-        p_hv, p_t, s_hv, s_t, s_wall = [], [], [], [], []
+        p_hv, p_wall, p_cpu, s_hv, s_wall, s_cpu = [], [], [], [], [], []
         for seed in args.seeds:
-            hv, t = run_pymoo(name, seed, args.population, args.generations)
+            hv, wall, cpu = run_pymoo(name, seed, args.population, args.generations)
             p_hv.append(hv)
-            p_t.append(t)
-            hv, t, wall, _ = run_shellgrid(args.shellgrid, name, seed, args.population, args.generations,
-                                           args.threads)
+            p_wall.append(wall)
+            p_cpu.append(cpu)
+            hv, wall, cpu = run_shellgrid(args.shellgrid, name, seed, args.population, args.generations,
+                                          args.threads)
             s_hv.append(hv)
-            s_t.append(t)
             s_wall.append(wall)
+            s_cpu.append(cpu)
         m = statistics.mean
-        print(f"{name:8} {m(p_hv):10.5f} {m(s_hv):12.5f} {m(s_hv) / m(p_hv):8.4f} {m(p_t):8.3f} "
-              f"{m(s_t):9.4f} {m(s_wall):9.4f} {m(p_t) / m(s_t):11.0f}x {m(p_t) / m(s_wall):12.0f}x")
-        print(f"{'':8} pymoo HV per seed {['%.4f' % v for v in p_hv]}; shellgrid {['%.4f' % v for v in s_hv]}")
+        print(f"{name:8} {m(p_hv):9.5f} {m(s_hv):9.5f} {m(s_hv) / m(p_hv):8.4f} {m(p_wall):10.3f} {m(s_wall):8.4f} "
+              f"{m(p_wall) / m(s_wall):6.1f}x {m(p_cpu):9.3f} {m(s_cpu):8.4f} {m(p_cpu) / m(s_cpu):5.1f}x")
+        details.append(f"{name:8} pymoo HV per seed {' '.join('%.4f' % v for v in p_hv)}; "
+                       f"shellgrid {' '.join('%.4f' % v for v in s_hv)}")
+    print()
+    print("\n".join(details))
 
 
 if __name__ == "__main__":

@@ -86,9 +86,15 @@ fn efficient_sort<O: AsRef<[f64]>>(objectives: &[O], mut members: Vec<usize>) ->
     });
     let mut fronts: Vec<Vec<usize>> = Vec::new();
     for p in members {
-        // q precedes p lexicographically, so q dominates p iff q <= p componentwise and q != p.
+        // q precedes p lexicographically, so q dominates p iff q <= p componentwise and q != p. With two
+        // objectives a front's last member has its smallest f2, so it alone decides.
         let dominated_by = |front: &Vec<usize>| {
-            front.iter().rev().any(|&q| f(q).iter().zip(f(p)).all(|(a, b)| a <= b) && f(q) != f(p))
+            if f(p).len() == 2 {
+                let q = f(front[front.len() - 1]);
+                q[1] < f(p)[1] || (q[1] == f(p)[1] && q[0] < f(p)[0])
+            } else {
+                front.iter().rev().any(|&q| f(q).iter().zip(f(p)).all(|(a, b)| a <= b) && f(q) != f(p))
+            }
         };
         let k = fronts.partition_point(dominated_by);
         if k == fronts.len() {
