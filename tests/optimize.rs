@@ -448,3 +448,58 @@ fn mean_hypervolume_matches_pymoo_at_the_same_budget() {
         assert!(mean >= pymoo * 0.99, "{name}: mean HV {mean} ({hv:?}) below pymoo's {pymoo}");
     }
 }
+
+// ---- CLI --------------------------------------------------------------------------------------------
+
+#[test]
+fn cli_prints_json_summary_and_rejects_bad_arguments() {
+    let exe = env!("CARGO_BIN_EXE_shellgrid");
+    let out = std::process::Command::new(exe)
+        .args([
+            "optimize",
+            "--benchmark",
+            "dtlz2",
+            "--population",
+            "20",
+            "--generations",
+            "10",
+            "--seed",
+            "3",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["evaluations"], 200);
+    assert_eq!(summary["reference_point"], serde_json::json!([1.1, 1.1, 1.1]));
+    let hv = summary["hypervolume"].as_f64().unwrap();
+    assert!(hv > 0.0 && hv < 1.1f64.powi(3));
+    // Same library run, same hypervolume.
+    let problem = benchmark("dtlz2").unwrap();
+    let opts = OptimizeOptions {
+        population: 20,
+        generations: 10,
+        seed: 3,
+        reference_point: Some(vec![1.1; 3]),
+        ..Default::default()
+    };
+    // (serde_json's default float parser may be 1 ulp off; the CSV files are the bit-exact record.)
+    let library = optimize(problem.as_ref(), &opts, go).unwrap().final_hypervolume().unwrap();
+    assert!((library - hv).abs() <= 1e-15 * hv, "{library} vs {hv}");
+    let bad = std::process::Command::new(exe)
+        .args(["optimize", "--benchmark", "zdt1", "--population", "1"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("population"));
+    let missing = std::process::Command::new(exe).args(["optimize"]).output().unwrap();
+    assert!(!missing.status.success());
+}
+
+#[test]
+fn options_json_rejects_unknown_fields() {
+    let ok: OptimizeOptions = serde_json::from_str(r#"{"population": 64, "seed": 7}"#).unwrap();
+    assert_eq!((ok.population, ok.seed, ok.generations), (64, 7, 100));
+    assert!(serde_json::from_str::<OptimizeOptions>(r#"{"populaton": 64}"#).is_err());
+}

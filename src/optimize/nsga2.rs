@@ -32,8 +32,9 @@ use std::time::Instant;
 pub(crate) const MAX_MATING_ROUNDS: usize = 100;
 
 /// Run settings. Defaults are pymoo 0.6's NSGA2 defaults with a population of 100 and 100 generations.
+/// As JSON (serde) every field is optional and an unknown field is an error (a typo must not pass silently).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct OptimizeOptions {
     /// Population size (>= 2). Odd sizes are allowed: each generation makes `population` children, the
     /// second child of the last mating is dropped when needed (as pymoo).

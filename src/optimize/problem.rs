@@ -164,10 +164,11 @@ impl Evaluation {
         }
     }
 
-    /// Total constraint violation `sum max(0, g_i)` (0 for a feasible valid design, infinite for an invalid
-    /// one, so invalid designs rank behind every valid design, Deb's constrained domination).
+    /// Total constraint violation `sum max(0, g_i)` (0 for a feasible valid design; infinite for an invalid
+    /// one or a NaN constraint, so such designs rank behind every valid design under Deb's constrained
+    /// domination).
     pub fn violation(&self) -> f64 {
-        if self.status == EvalStatus::Invalid {
+        if self.status == EvalStatus::Invalid || self.constraints.iter().any(|g| g.is_nan()) {
             return f64::INFINITY;
         }
         self.constraints.iter().map(|g| g.max(0.0)).sum()
@@ -311,6 +312,7 @@ mod tests {
         let e = Evaluation::ok(vec![f64::NAN, 1.0], vec![]).sanitised(2, 0);
         assert_eq!(e.status, EvalStatus::Invalid);
         assert_eq!(e.violation(), f64::INFINITY);
+        assert_eq!(Evaluation::ok(vec![1.0], vec![f64::NAN]).violation(), f64::INFINITY);
         let e = Evaluation::ok(vec![1.0, 2.0], vec![-1.0, 0.5, 0.25]).sanitised(2, 3);
         assert_eq!(e.status, EvalStatus::Ok);
         assert_eq!(e.violation(), 0.75);
