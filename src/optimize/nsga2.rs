@@ -470,6 +470,7 @@ where
     }
     let previous = previous.map(|h| &h.records[..]).unwrap_or(&[]);
     let mismatch = |generation: usize, row: usize, reason: String| Error::ResumeMismatch { generation, row, reason };
+    let (n_objectives, n_constraints) = (problem.objective_names().len(), problem.constraint_names().len());
     let budget = opts.max_evaluations.unwrap_or(usize::MAX);
     let mut cursor = 0usize;
     let mut population: Vec<Member> = Vec::new();
@@ -515,7 +516,9 @@ where
                 return Err(mismatch(g, cursor, "its genes differ from the design this run generates there".into()));
             }
             if reused < allowed {
-                history.records.push(row.clone());
+                // A history written by this optimiser is already sanitised; a hand-edited one may not be.
+                let evaluation = row.evaluation.clone().sanitised(n_objectives, n_constraints);
+                history.records.push(Record { generation: g, genes: row.genes.clone(), evaluation });
             }
             reused += 1;
             cursor += 1;
