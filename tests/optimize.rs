@@ -99,6 +99,21 @@ fn three_d_hypervolume_agrees_with_monte_carlo() {
     assert!((hv - p).abs() < 5.0 * sigma, "exact {hv} vs Monte Carlo {p} +- {sigma}");
 }
 
+#[test]
+fn six_objectives_report_a_seeded_monte_carlo_hypervolume() {
+    let problem = Dtlz2::new(12, 6).unwrap();
+    let opts = OptimizeOptions { population: 20, generations: 4, reference_point: Some(vec![3.0; 6]), ..small(1) };
+    let a = optimize(&problem, &opts, go).unwrap();
+    let last = a.generations.last().unwrap();
+    assert!(last.hypervolume.unwrap() > 0.0 && last.hypervolume_std_error > 0.0);
+    assert!(last.hypervolume_std_error < 0.01 * 3f64.powi(6));
+    assert_same_run(&a, &optimize(&problem, &opts, go).unwrap());
+    // Three objectives: exact, no error.
+    let b = optimize(&Dtlz2::new(12, 3).unwrap(), &OptimizeOptions { reference_point: Some(vec![3.0; 3]), ..opts }, go)
+        .unwrap();
+    assert_eq!(b.generations.last().unwrap().hypervolume_std_error, 0.0);
+}
+
 // ---- determinism and resume -------------------------------------------------------------------------
 
 #[test]

@@ -17,7 +17,7 @@
 use crate::error::{Error, Result};
 use crate::optimize::dominance::{crowding_distance, non_dominated_sort};
 use crate::optimize::history::{History, Record};
-use crate::optimize::hypervolume::hypervolume;
+use crate::optimize::hypervolume::hypervolume_estimate;
 use crate::optimize::operators::{polynomial_mutation, sbx, select_parents, Contestant, TournamentRule, Variation};
 use crate::optimize::problem::{evaluate_batch, validate_problem, GeneSpec, Problem};
 use crate::optimize::rng::Rng;
@@ -185,8 +185,11 @@ pub struct GenerationStats {
     /// Evaluations so far, this generation included.
     pub evaluations: usize,
     /// Hypervolume of the population's feasible non-dominated designs (`None` until a reference point is
-    /// known, see [`OptimizeOptions::reference_point`]).
+    /// known, see [`OptimizeOptions::reference_point`]); exact up to 5 objectives, a seeded Monte Carlo
+    /// estimate beyond (see [`crate::optimize::hypervolume::hypervolume_estimate`]).
     pub hypervolume: Option<f64>,
+    /// Standard error of `hypervolume` (0 when exact).
+    pub hypervolume_std_error: f64,
     /// Members of the population's first front.
     pub front_size: usize,
     /// Feasible members of the population.
@@ -554,10 +557,12 @@ where
                 .collect();
             reference = derived_reference(&feasible);
         }
+        let hv = reference.as_ref().map(|r| hypervolume_estimate(&front, r, opts.seed ^ g as u64)).transpose()?;
         let stats = GenerationStats {
             generation: g,
             evaluations: history.records.len(),
-            hypervolume: reference.as_ref().map(|r| hypervolume(&front, r)).transpose()?,
+            hypervolume: hv.map(|h| h.value),
+            hypervolume_std_error: hv.map_or(0.0, |h| h.std_error),
             front_size: population.iter().filter(|m| m.rank == 0).count(),
             feasible: population.iter().filter(|m| m.violation == 0.0).count(),
             elapsed_s: start.elapsed().as_secs_f64(),

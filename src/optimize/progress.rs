@@ -96,6 +96,7 @@ mod tests {
                 generation: 49,
                 evaluations: 5000,
                 hypervolume: Some(0.8),
+                hypervolume_std_error: 0.0,
                 front_size: 100,
                 feasible: 100,
                 elapsed_s: 2.0,
