@@ -190,6 +190,11 @@ fn resume_with_other_settings_or_problem_is_refused() {
     let other = Zdt::new(ZdtVariant::Zdt1, 10).unwrap();
     assert!(matches!(History::from_csv(&part.history.to_csv(), &other), Err(Error::Parse { line: 1, .. })));
     assert!(matches!(resume(&other, &small(1), &part.history, go), Err(Error::ResumeMismatch { .. })));
+    // Same names and genes, different function: caught by re-evaluating the first and last rows.
+    let zdt2 = Zdt::new(ZdtVariant::Zdt2, 30).unwrap();
+    let e = resume(&zdt2, &small(1), &part.history, go).unwrap_err();
+    assert!(matches!(e, Error::ResumeMismatch { row: 0, .. }), "{e}");
+    assert!(e.to_string().contains("another problem"));
     let broken = part.history.to_csv().replace(",ok,", ",maybe,");
     assert!(matches!(History::from_csv(&broken, &problem), Err(Error::Parse { line: 2, .. })));
 }
@@ -517,4 +522,31 @@ fn options_json_rejects_unknown_fields() {
     let ok: OptimizeOptions = serde_json::from_str(r#"{"population": 64, "seed": 7}"#).unwrap();
     assert_eq!((ok.population, ok.seed, ok.generations), (64, 7, 100));
     assert!(serde_json::from_str::<OptimizeOptions>(r#"{"populaton": 64}"#).is_err());
+}
+
+#[test]
+fn cli_resume_continues_a_saved_run_exactly() {
+    let exe = env!("CARGO_BIN_EXE_shellgrid");
+    let base = std::env::temp_dir().join(format!("shellgrid-cli-resume-{}", std::process::id()));
+    let (part, resumed, direct) = (base.join("part"), base.join("resumed"), base.join("direct"));
+    let run = |extra: &[&str]| {
+        let mut args = vec!["optimize", "--benchmark", "dtlz2", "--json"];
+        args.extend_from_slice(extra);
+        let out = std::process::Command::new(exe).args(&args).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let p = part.to_str().unwrap();
+    run(&["--population", "24", "--generations", "6", "--seed", "4", "-o", p]);
+    let r = run(&["--resume", p, "--generations", "12", "-o", resumed.to_str().unwrap()]);
+    let d = run(&["--population", "24", "--generations", "12", "--seed", "4", "-o", direct.to_str().unwrap()]);
+    assert_eq!(r["evaluations"], 24 * 12);
+    assert_eq!(r["hypervolume"], d["hypervolume"]);
+    let csv = |dir: &std::path::Path| std::fs::read_to_string(dir.join("history.csv")).unwrap();
+    assert_eq!(csv(&resumed), csv(&direct));
+    // Another benchmark with the same column names is refused.
+    let wrong =
+        std::process::Command::new(exe).args(["optimize", "--benchmark", "zdt1", "--resume", p]).output().unwrap();
+    assert_eq!(wrong.status.code(), Some(2));
+    std::fs::remove_dir_all(&base).unwrap();
 }

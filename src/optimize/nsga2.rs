@@ -470,6 +470,7 @@ where
     let mut history = History::new(problem);
     if let Some(h) = previous {
         check_resumable(&history, h)?;
+        check_same_evaluations(problem, h)?;
     }
     let previous = previous.map(|h| &h.records[..]).unwrap_or(&[]);
     let mismatch = |generation: usize, row: usize, reason: String| Error::ResumeMismatch { generation, row, reason };
@@ -590,6 +591,34 @@ where
         stop_reason,
         seconds: start.elapsed().as_secs_f64(),
     })
+}
+
+/// Re-evaluates the first and the last record of a history to resume and requires bit-identical
+/// objectives and constraints, so a history written for another problem with the same column names (or
+/// another configuration of the same one) is refused instead of silently mixed in.
+fn check_same_evaluations<P: Problem + ?Sized>(problem: &P, previous: &History) -> Result<()> {
+    let n = previous.records.len();
+    let rows: Vec<usize> = if n > 1 { vec![0, n - 1] } else { (0..n).collect() };
+    let designs: Vec<Vec<f64>> = rows.iter().map(|&r| previous.records[r].genes.clone()).collect();
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for (&row, now) in rows.iter().zip(evaluate_batch(problem, &designs)) {
+        let then = &previous.records[row].evaluation;
+        let same = now.status == then.status
+            && (now.status != crate::optimize::problem::EvalStatus::Ok
+                || (bits(&now.objectives) == bits(&then.objectives)
+                    && bits(&now.constraints) == bits(&then.constraints)));
+        if !same {
+            return Err(Error::ResumeMismatch {
+                generation: previous.records[row].generation,
+                row,
+                reason: format!(
+                    "the problem now evaluates this design to {:?} / {:?}, the history says {:?} / {:?} (was it written for another problem or configuration?)",
+                    now.objectives, now.constraints, then.objectives, then.constraints
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Checks that a history to resume has the problem's column names and vector lengths.

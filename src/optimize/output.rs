@@ -1,8 +1,10 @@
 //! Run outputs, generic over any [`Problem`]: `pareto.csv` (the front), `history.csv` (every evaluation),
 //! `front.json` (problem, options, per-generation figures, front, picks), `pareto.svg` (see
-//! [`pareto_svg`](crate::optimize::svg::pareto_svg)) and a printable front table.
+//! [`pareto_svg`](crate::optimize::svg::pareto_svg)) and a printable front table; and [`read_run`], which
+//! reads a run directory back for [`resume`](crate::optimize::resume).
 
 use crate::error::{Error, Result};
+use crate::optimize::history::History;
 use crate::optimize::nsga2::{OptimizeOptions, RunResult};
 use crate::optimize::picks::Pick;
 use crate::optimize::problem::{EvalStatus, Problem};
@@ -115,4 +117,30 @@ pub fn write_run<P: Problem + ?Sized>(
         .map_err(|e| Error::invalid("front.json", e.to_string()))?;
     write(&dir.join("front.json"), &json)?;
     write(&dir.join("pareto.svg"), &pareto_svg(result, picks))
+}
+
+fn read(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })
+}
+
+/// Reads a run directory written by [`write_run`] for `problem`: the options from `front.json` and the
+/// bit-exact history from `history.csv`, ready for [`resume`](crate::optimize::resume).
+///
+/// Errors: [`Error::Io`] for a missing file, [`Error::Parse`] for a malformed `front.json` (format "JSON",
+/// with serde's line) or `history.csv` (format "CSV").
+pub fn read_run<P: Problem + ?Sized>(dir: &Path, problem: &P) -> Result<(OptimizeOptions, History)> {
+    let front_path = dir.join("front.json");
+    let json: Value = serde_json::from_str(&read(&front_path)?).map_err(|e| Error::Parse {
+        format: "JSON".into(),
+        line: e.line(),
+        reason: format!("{}: {e}", front_path.display()),
+    })?;
+    let options =
+        serde_json::from_value(json.get("options").cloned().unwrap_or(Value::Null)).map_err(|e| Error::Parse {
+            format: "JSON".into(),
+            line: 0,
+            reason: format!("{}: field `options`: {e}", front_path.display()),
+        })?;
+    let history = History::from_csv(&read(&dir.join("history.csv"))?, problem)?;
+    Ok((options, history))
 }

@@ -5,9 +5,9 @@ use crate::common::CliResult;
 use clap::builder::PossibleValuesParser;
 use serde_json::json;
 use shellgrid::optimize::benchmarks::{benchmark, benchmark_names};
-use shellgrid::optimize::output::{front_table, write_run};
+use shellgrid::optimize::output::{front_table, read_run, write_run};
 use shellgrid::optimize::progress::ProgressBar;
-use shellgrid::optimize::{optimize, pick_designs, OptimizeOptions};
+use shellgrid::optimize::{optimize, pick_designs, resume, OptimizeOptions, Progress};
 use shellgrid::Error;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -21,15 +21,20 @@ pub struct Args {
     /// Built-in benchmark problem (hypervolume reference point 1.1 per objective).
     #[arg(long, required = true, value_parser = PossibleValuesParser::new(benchmark_names().iter().copied()))]
     pub benchmark: Option<String>,
-    /// Seed of the random streams (same seed, same result, on any number of threads).
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Population size (>= 2).
-    #[arg(long, default_value_t = 100)]
-    pub population: usize,
-    /// Generations, the initial population counting as the first (budget = population x generations).
-    #[arg(long, default_value_t = 100)]
-    pub generations: usize,
+    /// Seed of the random streams (same seed, same result, on any number of threads) [default: 1].
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Population size (>= 2) [default: 100].
+    #[arg(long)]
+    pub population: Option<usize>,
+    /// Generations, the initial population counting as the first (budget = population x generations)
+    /// [default: 100].
+    #[arg(long)]
+    pub generations: Option<usize>,
+    /// Continue the run saved in this directory (its front.json options and history.csv); the result equals
+    /// one uninterrupted run. Give a larger --generations to extend it; outputs go to -o (default: DIR).
+    #[arg(long, value_name = "DIR")]
+    pub resume: Option<PathBuf>,
     /// Stop after this many evaluations.
     #[arg(long)]
     pub max_evaluations: Option<usize>,
@@ -52,21 +57,32 @@ pub fn run(args: Args) -> CliResult {
     let name = args.benchmark.clone().unwrap_or_default();
     let problem = benchmark(&name)?;
     let n_obj = problem.objective_names().len();
-    let opts = OptimizeOptions {
-        population: args.population,
-        generations: args.generations,
-        max_evaluations: args.max_evaluations,
-        time_limit_s: args.time_limit,
-        seed: args.seed,
-        reference_point: Some(vec![1.1; n_obj]),
-        ..OptimizeOptions::default()
+    let (base, previous) = match &args.resume {
+        Some(dir) => {
+            let (opts, history) = read_run(dir, problem.as_ref())?;
+            (opts, Some(history))
+        }
+        None => (OptimizeOptions { reference_point: Some(vec![1.1; n_obj]), ..OptimizeOptions::default() }, None),
     };
+    let opts = OptimizeOptions {
+        population: args.population.unwrap_or(base.population),
+        generations: args.generations.unwrap_or(base.generations),
+        max_evaluations: args.max_evaluations.or(base.max_evaluations),
+        time_limit_s: args.time_limit.or(base.time_limit_s),
+        seed: args.seed.unwrap_or(base.seed),
+        ..base
+    };
+    let output = args.output.clone().or(args.resume.clone());
     let mut bar = ProgressBar::stderr();
     let mut go = || {
-        optimize(problem.as_ref(), &opts, |p| {
+        let callback = |p: &Progress| {
             bar.update(p);
             ControlFlow::Continue(())
-        })
+        };
+        match &previous {
+            Some(history) => resume(problem.as_ref(), &opts, history, callback),
+            None => optimize(problem.as_ref(), &opts, callback),
+        }
     };
     let result = match args.threads {
         Some(n) => rayon::ThreadPoolBuilder::new()
@@ -78,7 +94,7 @@ pub fn run(args: Args) -> CliResult {
     }?;
     bar.finish();
     let picks = pick_designs(&result.front_objectives(), PICKS);
-    if let Some(dir) = &args.output {
+    if let Some(dir) = &output {
         write_run(dir, problem.as_ref(), &opts, &result, &picks)?;
     }
     let hv = result.final_hypervolume().unwrap_or(0.0);
@@ -97,7 +113,7 @@ pub fn run(args: Args) -> CliResult {
         });
         println!("{summary}");
     } else {
-        if args.output.is_some() {
+        if output.is_some() {
             print!("{}", front_table(problem.as_ref(), &result, &picks));
         }
         println!(
@@ -106,14 +122,14 @@ pub fn run(args: Args) -> CliResult {
             result.generations.len(),
             opts.seed
         );
-        println!("hypervolume {hv:.6} (reference point 1.1 per objective)");
+        println!("hypervolume {hv:.6} (reference point {:?})", result.reference_point.as_deref().unwrap_or(&[]));
         println!(
             "{} evaluations in {:.4} s; front of {} designs",
             result.evaluations(),
             result.seconds,
             result.front.len()
         );
-        if let Some(dir) = &args.output {
+        if let Some(dir) = &output {
             println!("wrote pareto.csv, history.csv, front.json, pareto.svg to {}", dir.display());
         }
     }
