@@ -3,10 +3,10 @@
 //! Run: `cargo bench --bench optimize`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use shellgrid::optimize::benchmarks::benchmark;
+use shellgrid::optimize::benchmarks::{benchmark, Zdt, ZdtVariant};
 use shellgrid::optimize::dominance::non_dominated_sort;
 use shellgrid::optimize::rng::Rng;
-use shellgrid::optimize::{hypervolume, optimize, OptimizeOptions};
+use shellgrid::optimize::{hypervolume, optimize, Evaluation, GeneSpec, OptimizeOptions, Problem};
 use std::hint::black_box;
 use std::ops::ControlFlow;
 
@@ -22,6 +22,44 @@ fn nsga2(c: &mut Criterion) {
                 b.iter(|| pool.install(|| optimize(problem.as_ref(), &opts, |_| ControlFlow::Continue(())).unwrap()))
             });
         }
+    }
+    group.finish();
+}
+
+/// ZDT1 plus about 0.2 ms of arithmetic per evaluation, standing in for a gridshell evaluation, to measure
+/// how the parallel batch scales.
+struct Heavy(Zdt);
+
+impl Problem for Heavy {
+    fn genes(&self) -> &[GeneSpec] {
+        self.0.genes()
+    }
+    fn objective_names(&self) -> &[String] {
+        self.0.objective_names()
+    }
+    fn constraint_names(&self) -> &[String] {
+        self.0.constraint_names()
+    }
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        let mut acc = 0.0;
+        for i in 0..40_000 {
+            acc += black_box((i as f64 * x[1]).sin());
+        }
+        black_box(acc);
+        self.0.evaluate(x)
+    }
+}
+
+fn parallel_batch(c: &mut Criterion) {
+    let mut group = c.benchmark_group("nsga2_heavy");
+    group.sample_size(10);
+    let problem = Heavy(Zdt::new(ZdtVariant::Zdt1, 30).unwrap());
+    let opts = OptimizeOptions { population: 64, generations: 10, ..Default::default() };
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        group.bench_function(format!("zdt1_heavy_64x10_{threads}thread"), |b| {
+            b.iter(|| pool.install(|| optimize(&problem, &opts, |_| ControlFlow::Continue(())).unwrap()))
+        });
     }
     group.finish();
 }
@@ -60,5 +98,5 @@ fn sort(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, nsga2, hv, sort);
+criterion_group!(benches, nsga2, parallel_batch, hv, sort);
 criterion_main!(benches);
