@@ -133,6 +133,39 @@ fn same_seed_same_run_on_one_and_two_threads() {
     assert_ne!(one.history.records[0].genes, other_seed.history.records[0].genes);
 }
 
+/// ZDT1 taking at least 30 us per evaluation, so that batches take rayon's parallel path.
+struct Slow(Zdt);
+
+impl Problem for Slow {
+    fn genes(&self) -> &[GeneSpec] {
+        self.0.genes()
+    }
+    fn objective_names(&self) -> &[String] {
+        self.0.objective_names()
+    }
+    fn constraint_names(&self) -> &[String] {
+        self.0.constraint_names()
+    }
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        std::thread::sleep(std::time::Duration::from_micros(30));
+        self.0.evaluate(x)
+    }
+}
+
+#[test]
+fn parallel_batches_give_the_same_run_on_one_and_two_threads() {
+    let problem = Slow(Zdt::new(ZdtVariant::Zdt1, 30).unwrap());
+    let opts = OptimizeOptions { population: 24, generations: 6, ..small(11) };
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| optimize(&problem, &opts, go).unwrap())
+    };
+    let (one, two) = (run(1), run(2));
+    assert_same_run(&one, &two);
+    // And the same as the sequential path of the cheap problem.
+    assert_same_run(&one, &optimize(&problem.0, &opts, go).unwrap());
+}
+
 #[test]
 fn resume_after_fewer_generations_equals_uninterrupted_run() {
     let problem = Zdt::new(ZdtVariant::Zdt2, 30).unwrap();

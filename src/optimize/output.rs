@@ -1,6 +1,6 @@
 //! Run outputs, generic over any [`Problem`]: `pareto.csv` (the front), `history.csv` (every evaluation),
 //! `front.json` (problem, options, per-generation figures, front, picks), `pareto.svg` (see
-//! [`pareto_svg`](crate::optimize::svg::pareto_svg)) and a printable front table; and [`read_run`], which
+//! [`pareto_svg`]) and a printable front table; and [`read_run`], which
 //! reads a run directory back for [`resume`](crate::optimize::resume).
 
 use crate::error::{Error, Result};

@@ -239,26 +239,42 @@ pub fn quantise_genes(genes: &[GeneSpec], x: &mut [f64]) {
     }
 }
 
+/// Below this estimated batch time the batch runs on the calling thread: waking rayon's workers costs
+/// tens of microseconds, more than a batch of sub-microsecond benchmark evaluations.
+const SEQUENTIAL_BATCH_BELOW: std::time::Duration = std::time::Duration::from_micros(200);
+
 /// Evaluates many gene vectors in parallel (rayon). Rows are evaluated independently and returned in
 /// input order, so the result does not depend on the number of threads. Each evaluation is checked
 /// against the problem's declared counts (see [`Evaluation::violation`]); a panic inside
-/// [`Problem::evaluate`] is caught and reported as an invalid design.
+/// [`Problem::evaluate`] is caught and reported as an invalid design. The first row is evaluated alone
+/// and timed: when the whole batch would take under 0.2 ms at that rate, the rest runs sequentially too
+/// (same results, less overhead).
 pub fn evaluate_batch<P: Problem + ?Sized>(problem: &P, rows: &[Vec<f64>]) -> Vec<Evaluation> {
     let n_obj = problem.objective_names().len();
     let n_con = problem.constraint_names().len();
-    rows.par_iter()
-        .map(|x| {
-            if x.len() != problem.genes().len() {
-                let msg =
-                    format!("gene vector has {} values, the problem has {} genes", x.len(), problem.genes().len());
-                return Evaluation::invalid(n_obj, n_con, msg);
-            }
-            match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| problem.evaluate(x))) {
-                Ok(e) => e.sanitised(n_obj, n_con),
-                Err(_) => Evaluation::invalid(n_obj, n_con, "the problem panicked while evaluating this design"),
-            }
-        })
-        .collect()
+    let evaluate_one = |x: &Vec<f64>| {
+        if x.len() != problem.genes().len() {
+            let msg = format!("gene vector has {} values, the problem has {} genes", x.len(), problem.genes().len());
+            return Evaluation::invalid(n_obj, n_con, msg);
+        }
+        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| problem.evaluate(x))) {
+            Ok(e) => e.sanitised(n_obj, n_con),
+            Err(_) => Evaluation::invalid(n_obj, n_con, "the problem panicked while evaluating this design"),
+        }
+    };
+    let Some((first, rest)) = rows.split_first() else {
+        return Vec::new();
+    };
+    let start = std::time::Instant::now();
+    let mut out = Vec::with_capacity(rows.len());
+    out.push(evaluate_one(first));
+    let batch_estimate = start.elapsed() * rows.len() as u32;
+    if batch_estimate < SEQUENTIAL_BATCH_BELOW || rayon::current_num_threads() == 1 {
+        out.extend(rest.iter().map(evaluate_one));
+    } else {
+        out.par_extend(rest.par_iter().map(evaluate_one));
+    }
+    out
 }
 
 #[cfg(test)]
