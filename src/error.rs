@@ -254,6 +254,26 @@ pub enum Error {
         steps: usize,
     },
     // ---- genome / optimize ---------------------------------------------------------------------
+    /// A gene's bounds, step or kind are inconsistent.
+    #[error("gene {index} `{gene}`: {reason}")]
+    InvalidGene {
+        /// The gene's name.
+        gene: String,
+        /// Its 0-based position in the gene vector.
+        index: usize,
+        /// What is wrong and how to fix it.
+        reason: String,
+    },
+    /// A saved history does not belong to this problem and these options (seed, population, operators).
+    #[error("cannot resume: generation {generation}, history row {row}: {reason}; resume with the seed, population and operator settings of the run that wrote the history")]
+    ResumeMismatch {
+        /// The generation where the replay diverged.
+        generation: usize,
+        /// The 0-based data row of the history.
+        row: usize,
+        /// What differs.
+        reason: String,
+    },
 }
 
 impl Error {
@@ -295,6 +315,9 @@ impl Error {
             Error::DegenerateMember { .. } => SG_ERR_DEGENERATE_MEMBER,
             Error::FrameModelInvalid { .. } => SG_ERR_FRAME_MODEL,
             Error::BucklingNotConverged { .. } => SG_ERR_BUCKLING_NOT_CONVERGED,
+            // optimize
+            Error::InvalidGene { .. } => SG_ERR_INVALID_GENE,
+            Error::ResumeMismatch { .. } => SG_ERR_RESUME_MISMATCH,
         }
     }
 }

@@ -17,6 +17,7 @@ pub mod surfaces;
 // [stage modules]
 pub mod genome;
 pub mod frame;
+pub mod optimize;
 
 pub use error::{Error, Result};
 pub use mesh::{MeshInfo, Topology, TriMesh};

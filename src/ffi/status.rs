@@ -75,6 +75,10 @@ pub const SG_ERR_FRAME_MODEL: i32 = 119;
 /// The buckling eigen-solver found no converged mode.
 pub const SG_ERR_BUCKLING_NOT_CONVERGED: i32 = 120;
 // ---- genome / optimize (130-149) ----
+/// A gene's bounds, step or kind are inconsistent (min > max, step <= 0, ...).
+pub const SG_ERR_INVALID_GENE: i32 = 130;
+/// A saved history does not match the problem or the run options it is resumed with.
+pub const SG_ERR_RESUME_MISMATCH: i32 = 131;
 
 /// The symbolic name of a status code, NUL-terminated (for `sg_status_name`).
 pub fn name(code: i32) -> &'static str {
@@ -113,6 +117,9 @@ pub fn name(code: i32) -> &'static str {
         SG_ERR_DEGENERATE_MEMBER => "SG_ERR_DEGENERATE_MEMBER\0",
         SG_ERR_FRAME_MODEL => "SG_ERR_FRAME_MODEL\0",
         SG_ERR_BUCKLING_NOT_CONVERGED => "SG_ERR_BUCKLING_NOT_CONVERGED\0",
+        // optimize
+        SG_ERR_INVALID_GENE => "SG_ERR_INVALID_GENE\0",
+        SG_ERR_RESUME_MISMATCH => "SG_ERR_RESUME_MISMATCH\0",
         // [status names]
         _ => "SG_UNKNOWN_STATUS\0",
     }

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 mod common;
 // [subcommand modules]
 mod analyze;
+mod optimize;
 
 /// Structured triangular gridshells on free-form roofs.
 #[derive(Parser)]
@@ -20,6 +21,8 @@ enum Command {
     // [subcommands]
     /// Analyse a grid as a rigid-jointed space frame (strain energy, forces, buckling).
     Analyze(analyze::Args),
+    /// Multi-objective optimisation (NSGA-II) of a built-in benchmark.
+    Optimize(optimize::Args),
 }
 
 fn main() -> ExitCode {
@@ -27,6 +30,7 @@ fn main() -> ExitCode {
     let result: common::CliResult = match cli.command {
         // [dispatch]
         Command::Analyze(a) => analyze::run(a),
+        Command::Optimize(args) => optimize::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
