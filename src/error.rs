@@ -162,6 +162,58 @@ pub enum Error {
     // ---- remesh --------------------------------------------------------------------------------
     // ---- flatten -------------------------------------------------------------------------------
     // ---- lattice / grid / smooth ---------------------------------------------------------------
+    /// The grid member length is zero or negative.
+    #[error("grid length l = {length} must be > 0 (model units; e.g. 1900 for 1.9 m in a millimetre model)")]
+    InvalidGridLength {
+        /// The length given.
+        length: f64,
+    },
+    /// Given lattice counts do not cover the flat surface.
+    #[error("lattice of nx = {nx} x ny = {ny} cells does not cover the surface: use nx >= {nx_needed} and ny >= {ny_needed}, or 0 for automatic counts")]
+    LatticeTooSmall {
+        /// Cells along e1 given.
+        nx: u32,
+        /// Cell rows given.
+        ny: u32,
+        /// Smallest nx that covers.
+        nx_needed: u32,
+        /// Smallest ny that covers.
+        ny_needed: u32,
+    },
+    /// No lattice triangle lies on the surface.
+    #[error("no lattice triangle of length l = {length} lies on the surface (its flat extent across the lattice is {width:.4} x {height:.4} model units): use a grid length well below the surface size")]
+    NoFaceSurvives {
+        /// The grid length.
+        length: f64,
+        /// Extent of the flat surface along the lattice rows.
+        width: f64,
+        /// Extent across the rows.
+        height: f64,
+    },
+    /// The lattice anchor Pt is not on the flat surface.
+    #[error("lattice anchor ({x}, {y}) is not on the flat surface: give a point inside the flattened outline, or none for the area centroid")]
+    AnchorOffSurface {
+        /// Anchor x.
+        x: f64,
+        /// Anchor y.
+        y: f64,
+    },
+    /// The clipped lattice cannot follow the surface boundary.
+    #[error("grid topology: {reason}")]
+    GridTopology {
+        /// What went wrong and what to do.
+        reason: String,
+    },
+    /// A grid node could not be mapped back onto the surface.
+    #[error("grid node {node} at ({u}, {v}) in the flat domain could not be mapped back onto the surface: the flattening does not cover it; check the flattening")]
+    MapBackFailed {
+        /// The node.
+        node: usize,
+        /// Flat u.
+        u: f64,
+        /// Flat v.
+        v: f64,
+    },
     // ---- frame ---------------------------------------------------------------------------------
     // ---- genome / optimize ---------------------------------------------------------------------
 }
@@ -193,6 +245,13 @@ impl Error {
             Error::ClosedSurface => SG_ERR_CLOSED_SURFACE,
             Error::MultipleComponents { .. } => SG_ERR_MULTIPLE_COMPONENTS,
             Error::UnreferencedVertex { .. } => SG_ERR_UNREFERENCED_VERTEX,
+            // lattice / grid / smooth
+            Error::InvalidGridLength { .. } => SG_ERR_GRID_LENGTH,
+            Error::LatticeTooSmall { .. } => SG_ERR_LATTICE_TOO_SMALL,
+            Error::NoFaceSurvives { .. } => SG_ERR_NO_FACE_SURVIVES,
+            Error::AnchorOffSurface { .. } => SG_ERR_ANCHOR_OFF_SURFACE,
+            Error::GridTopology { .. } => SG_ERR_GRID_TOPOLOGY,
+            Error::MapBackFailed { .. } => SG_ERR_MAP_BACK_FAILED,
         }
     }
 }

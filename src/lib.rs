@@ -15,6 +15,7 @@ pub mod mesh;
 pub mod surfaces;
 // further pipeline stages (one module each) are declared below, in pipeline order
 // [stage modules]
+pub mod lattice;
 
 pub use error::{Error, Result};
 pub use mesh::{MeshInfo, Topology, TriMesh};

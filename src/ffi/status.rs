@@ -51,6 +51,18 @@ pub const SG_ERR_UNREFERENCED_VERTEX: i32 = 29;
 // ---- remesh (50-69) ----
 // ---- flatten (70-89) ----
 // ---- grid (90-109) ----
+/// The grid length is zero or negative.
+pub const SG_ERR_GRID_LENGTH: i32 = 90;
+/// Given lattice counts nx, ny do not cover the surface (the message names counts that would).
+pub const SG_ERR_LATTICE_TOO_SMALL: i32 = 91;
+/// No lattice triangle lies on the surface (grid length too large).
+pub const SG_ERR_NO_FACE_SURVIVES: i32 = 92;
+/// The lattice anchor is not on the flat surface.
+pub const SG_ERR_ANCHOR_OFF_SURFACE: i32 = 93;
+/// The clipped lattice cannot follow the outline (a part narrower than about one member).
+pub const SG_ERR_GRID_TOPOLOGY: i32 = 94;
+/// A grid node could not be mapped back onto the surface.
+pub const SG_ERR_MAP_BACK_FAILED: i32 = 95;
 // ---- frame (110-129) ----
 // ---- genome / optimize (130-149) ----
 
@@ -79,6 +91,13 @@ pub fn name(code: i32) -> &'static str {
         SG_ERR_CLOSED_SURFACE => "SG_ERR_CLOSED_SURFACE\0",
         SG_ERR_MULTIPLE_COMPONENTS => "SG_ERR_MULTIPLE_COMPONENTS\0",
         SG_ERR_UNREFERENCED_VERTEX => "SG_ERR_UNREFERENCED_VERTEX\0",
+        // grid
+        SG_ERR_GRID_LENGTH => "SG_ERR_GRID_LENGTH\0",
+        SG_ERR_LATTICE_TOO_SMALL => "SG_ERR_LATTICE_TOO_SMALL\0",
+        SG_ERR_NO_FACE_SURVIVES => "SG_ERR_NO_FACE_SURVIVES\0",
+        SG_ERR_ANCHOR_OFF_SURFACE => "SG_ERR_ANCHOR_OFF_SURFACE\0",
+        SG_ERR_GRID_TOPOLOGY => "SG_ERR_GRID_TOPOLOGY\0",
+        SG_ERR_MAP_BACK_FAILED => "SG_ERR_MAP_BACK_FAILED\0",
         // [status names]
         _ => "SG_UNKNOWN_STATUS\0",
     }

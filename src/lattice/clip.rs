@@ -1,0 +1,284 @@
+//! B2, the clipped lattice (paper section 2.1, step 4): the lattice triangles that lie on Mp.
+//!
+//! Rule, in this order:
+//! 1. **Centroid rule**: a lattice triangle is kept when its centroid lies inside Mp (inside the
+//!    outer loop and outside every hole; crossing-number test on scanlines through the centroid rows).
+//!    Holes are handled exactly like the outline.
+//! 2. **Clean-up** of the kept set, repeated until nothing changes, so that every node's kept
+//!    triangles form one fan of 2 to 6 triangles (interior angle 120 to 240 degrees before
+//!    snapping, or a full interior hexagon):
+//!    - a node with a single kept triangle (a spike that would become a sliver) loses it;
+//!    - a node with five (a notch) gets the sixth, so it becomes a regular interior node;
+//!    - a node whose triangles form several fans (a bow-tie) gets its smallest gap filled when that
+//!      gap is at most two triangles, otherwise loses its smallest fan.
+//! 3. Only the largest edge-connected component is kept.
+//!
+//! The kept set is stored on a dense window of the lattice in axial coordinates.
+
+use super::base::LatticeFrame;
+use super::domain::{PlanarDomain, Uv};
+
+/// Kinds of lattice triangle: upward `(a,b),(a+1,b),(a,b+1)` and downward `(a+1,b),(a+1,b+1),(a,b+1)`.
+pub(crate) const UP: usize = 0;
+pub(crate) const DOWN: usize = 1;
+
+/// What the clean-up did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct ClipCounts {
+    /// Triangles kept by the centroid rule.
+    pub centroid_inside: usize,
+    /// Spike triangles dropped.
+    pub spikes_dropped: usize,
+    /// Notches filled.
+    pub notches_filled: usize,
+    /// Bow-tie gaps filled or fans dropped.
+    pub bowties_fixed: usize,
+    /// Triangles dropped with smaller components.
+    pub component_triangles_dropped: usize,
+}
+
+/// A window `[amin, amin + w) x [bmin, bmin + h)` of lattice triangles with a kept flag each.
+#[derive(Debug, Clone)]
+pub(crate) struct KeptSet {
+    pub amin: i32,
+    pub bmin: i32,
+    pub w: i32,
+    pub h: i32,
+    pub kept: Vec<bool>,
+}
+
+impl KeptSet {
+    /// Index of triangle `(a, b, kind)` if it lies in the window.
+    pub fn index(&self, a: i32, b: i32, kind: usize) -> Option<usize> {
+        let (x, y) = (a - self.amin, b - self.bmin);
+        (x >= 0 && y >= 0 && x < self.w && y < self.h).then(|| ((y * self.w + x) as usize) * 2 + kind)
+    }
+
+    /// `(a, b, kind)` of triangle index `t`.
+    pub fn key(&self, t: usize) -> (i32, i32, usize) {
+        let cell = (t / 2) as i32;
+        (self.amin + cell % self.w, self.bmin + cell / self.w, t % 2)
+    }
+
+    fn is_kept(&self, t: Option<usize>) -> bool {
+        t.is_some_and(|t| self.kept[t])
+    }
+
+    /// Axial coordinates of the three corners of a triangle, counter-clockwise.
+    pub fn corners(a: i32, b: i32, kind: usize) -> [(i32, i32); 3] {
+        if kind == UP {
+            [(a, b), (a + 1, b), (a, b + 1)]
+        } else {
+            [(a + 1, b), (a + 1, b + 1), (a, b + 1)]
+        }
+    }
+
+    /// The six triangles around node `(a, b)`, counter-clockwise from direction `e1`.
+    pub fn fan(&self, a: i32, b: i32) -> [Option<usize>; 6] {
+        [
+            self.index(a, b, UP),
+            self.index(a - 1, b, DOWN),
+            self.index(a - 1, b, UP),
+            self.index(a - 1, b - 1, DOWN),
+            self.index(a, b - 1, UP),
+            self.index(a, b - 1, DOWN),
+        ]
+    }
+
+    fn fan_mask(&self, a: i32, b: i32) -> u8 {
+        self.fan(a, b).iter().enumerate().fold(0, |m, (i, t)| if self.is_kept(*t) { m | 1 << i } else { m })
+    }
+
+    /// The (up to three) edge neighbours of triangle `t`.
+    fn neighbours(&self, t: usize) -> [Option<usize>; 3] {
+        let (a, b, kind) = self.key(t);
+        if kind == UP {
+            [self.index(a, b, DOWN), self.index(a - 1, b, DOWN), self.index(a, b - 1, DOWN)]
+        } else {
+            [self.index(a, b, UP), self.index(a + 1, b, UP), self.index(a, b + 1, UP)]
+        }
+    }
+}
+
+/// Applies the centroid rule over the domain window.
+pub(crate) fn centroid_rule(frame: &LatticeFrame, domain: &PlanarDomain) -> KeptSet {
+    let l = frame.length;
+    let h = frame.row_height();
+    let (umin, umax, vmin, vmax) = frame.domain_extent(domain);
+    let bmin = (vmin / h).floor() as i32 - 1;
+    let bmax = (vmax / h).ceil() as i32 + 1;
+    let amin = (umin / l - bmax as f64 / 2.0).floor() as i32 - 1;
+    let amax = (umax / l - bmin as f64 / 2.0).ceil() as i32 + 1;
+    let (w, hh) = (amax - amin, bmax - bmin);
+    let mut set = KeptSet { amin, bmin, w, h: hh, kept: vec![false; (w * hh) as usize * 2] };
+    let frame_loops: Vec<Vec<Uv>> = domain.loops.iter().map(|lp| lp.iter().map(|p| frame.to_frame(*p)).collect()).collect();
+    let mut crossings = Vec::new();
+    for b in bmin..bmax {
+        for kind in [UP, DOWN] {
+            let v = (b as f64 + if kind == UP { 1.0 / 3.0 } else { 2.0 / 3.0 }) * h;
+            crossings.clear();
+            for lp in &frame_loops {
+                for i in 0..lp.len() {
+                    let (p, q) = (lp[i], lp[(i + 1) % lp.len()]);
+                    if (p[1] > v) != (q[1] > v) {
+                        crossings.push(p[0] + (v - p[1]) / (q[1] - p[1]) * (q[0] - p[0]));
+                    }
+                }
+            }
+            crossings.sort_unstable_by(f64::total_cmp);
+            for a in amin..amax {
+                let u = (a as f64 + b as f64 / 2.0 + if kind == UP { 0.5 } else { 1.0 }) * l;
+                if crossings.partition_point(|&c| c < u) % 2 == 1 {
+                    let t = set.index(a, b, kind).expect("inside the window");
+                    set.kept[t] = true;
+                }
+            }
+        }
+    }
+    set
+}
+
+/// Runs the clean-up and component filter until stable.
+pub(crate) fn clean_up(set: &mut KeptSet, counts: &mut ClipCounts) {
+    for _round in 0..64 {
+        let mut changed = false;
+        for b in set.bmin..=set.bmin + set.h {
+            for a in set.amin..=set.amin + set.w {
+                changed |= fix_node(set, a, b, counts);
+            }
+        }
+        changed |= keep_largest_component(set, counts);
+        if !changed {
+            return;
+        }
+    }
+}
+
+/// Fixes one node's fan; returns true when something changed.
+fn fix_node(set: &mut KeptSet, a: i32, b: i32, counts: &mut ClipCounts) -> bool {
+    let mask = set.fan_mask(a, b);
+    if mask == 0 || mask == 63 {
+        return false;
+    }
+    let fan = set.fan(a, b);
+    let count = mask.count_ones();
+    let set_bits = |set: &mut KeptSet, bits: &[usize], value: bool| -> bool {
+        let mut ok = true;
+        for &i in bits {
+            match fan[i] {
+                Some(t) => set.kept[t] = value,
+                None => ok = false,
+            }
+        }
+        ok
+    };
+    if count == 1 {
+        set_bits(set, &[mask.trailing_zeros() as usize], false);
+        counts.spikes_dropped += 1;
+        return true;
+    }
+    if count == 5 {
+        let missing = (!mask & 63).trailing_zeros() as usize;
+        if set_bits(set, &[missing], true) {
+            counts.notches_filled += 1;
+            return true;
+        }
+        return false;
+    }
+    let runs = runs(mask);
+    if runs.iter().filter(|r| r.1).count() < 2 {
+        return false;
+    }
+    counts.bowties_fixed += 1;
+    let smallest_gap = runs.iter().filter(|r| !r.1).min_by_key(|r| (r.2.len(), r.2[0])).expect("a bow-tie has gaps");
+    if smallest_gap.2.len() <= 2 && set_bits(set, &smallest_gap.2.clone(), true) {
+        return true;
+    }
+    let smallest_fan = runs.iter().filter(|r| r.1).min_by_key(|r| (r.2.len(), r.2[0])).expect("a bow-tie has fans");
+    set_bits(set, &smallest_fan.2.clone(), false);
+    true
+}
+
+/// Cyclic runs of equal bits of a 6-bit mask: `(start, is_set, positions)`.
+fn runs(mask: u8) -> Vec<(usize, bool, Vec<usize>)> {
+    let bit = |i: usize| mask >> (i % 6) & 1 == 1;
+    let start = (0..6).find(|&i| bit(i) != bit(i + 5)).unwrap_or(0);
+    let mut out: Vec<(usize, bool, Vec<usize>)> = Vec::new();
+    for k in 0..6 {
+        let i = (start + k) % 6;
+        match out.last_mut() {
+            Some(r) if r.1 == bit(i) => r.2.push(i),
+            _ => out.push((i, bit(i), vec![i])),
+        }
+    }
+    out
+}
+
+/// Drops every edge-connected component but the largest (ties: the one with the smallest index).
+fn keep_largest_component(set: &mut KeptSet, counts: &mut ClipCounts) -> bool {
+    let n = set.kept.len();
+    let mut label = vec![u32::MAX; n];
+    let mut sizes = Vec::new();
+    let mut stack = Vec::new();
+    for start in 0..n {
+        if !set.kept[start] || label[start] != u32::MAX {
+            continue;
+        }
+        let id = sizes.len() as u32;
+        let mut size = 0usize;
+        label[start] = id;
+        stack.push(start);
+        while let Some(t) = stack.pop() {
+            size += 1;
+            for nb in set.neighbours(t).into_iter().flatten() {
+                if set.kept[nb] && label[nb] == u32::MAX {
+                    label[nb] = id;
+                    stack.push(nb);
+                }
+            }
+        }
+        sizes.push(size);
+    }
+    if sizes.len() <= 1 {
+        return false;
+    }
+    let best = (0..sizes.len()).max_by(|&x, &y| sizes[x].cmp(&sizes[y]).then(y.cmp(&x))).unwrap_or(0) as u32;
+    for t in 0..n {
+        if set.kept[t] && label[t] != best {
+            set.kept[t] = false;
+            counts.component_triangles_dropped += 1;
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn runs_split_cyclically() {
+        let r = runs(0b110011);
+        assert_eq!(r.len(), 2);
+        assert!(r.iter().any(|r| r.1 && r.2 == vec![4, 5, 0, 1]));
+        assert!(r.iter().any(|r| !r.1 && r.2 == vec![2, 3]));
+        assert_eq!(runs(0b010101).iter().filter(|r| r.1).count(), 3);
+    }
+
+    #[test]
+    fn fan_triangles_share_the_node() {
+        let set = KeptSet { amin: -3, bmin: -3, w: 6, h: 6, kept: vec![false; 72] };
+        for t in set.fan(0, 0).into_iter().flatten() {
+            let (a, b, k) = set.key(t);
+            assert!(KeptSet::corners(a, b, k).contains(&(0, 0)));
+        }
+        for t in 0..72 {
+            let (a, b, k) = set.key(t);
+            for nb in set.neighbours(t).into_iter().flatten() {
+                let (a2, b2, k2) = set.key(nb);
+                let shared = KeptSet::corners(a, b, k).iter().filter(|c| KeptSet::corners(a2, b2, k2).contains(c)).count();
+                assert_eq!(shared, 2);
+            }
+        }
+    }
+}
