@@ -16,6 +16,10 @@ pub mod surfaces;
 // further pipeline stages (one module each) are declared below, in pipeline order
 // [stage modules]
 pub mod lattice;
+pub mod smooth;
+pub mod grid;
+pub mod metrics;
+pub mod surface;
 
 pub use error::{Error, Result};
 pub use mesh::{MeshInfo, Topology, TriMesh};

@@ -215,6 +215,22 @@ impl PlanarDomain {
     pub fn corner_params(&self, k: usize) -> Vec<f64> {
         self.corners[k].iter().enumerate().filter(|(_, &c)| c).map(|(i, _)| self.arc[k][i]).collect()
     }
+
+    /// Interior angle of the domain at vertex `i` of loop `k`, degrees (the domain lies left of
+    /// every loop: 180 on a straight part, below 180 at a convex corner).
+    pub fn interior_angle_deg(&self, k: usize, i: usize) -> f64 {
+        let l = &self.loops[k];
+        let n = l.len();
+        let (a, b, c) = (l[(i + n - 1) % n], l[i], l[(i + 1) % n]);
+        let (d1, d2) = (sub(b, a), sub(c, b));
+        let turn = cross(d1, d2).atan2(d1[0] * d2[0] + d1[1] * d2[1]);
+        180.0 - turn.to_degrees()
+    }
+
+    /// Corners of loop `k` as `(arc-length parameter, interior angle in degrees)`, increasing.
+    pub fn corner_list(&self, k: usize) -> Vec<(f64, f64)> {
+        (0..self.loops[k].len()).filter(|&i| self.corners[k][i]).map(|i| (self.arc[k][i], self.interior_angle_deg(k, i))).collect()
+    }
 }
 
 /// Shoelace signed area of a closed polygon (positive counter-clockwise).
@@ -253,6 +269,7 @@ mod tests {
         assert_eq!(d.corners[0], vec![false, true, false, true]);
         assert!((d.loop_length(0) - 4.0).abs() < 1e-15);
         assert_eq!(d.corner_params(0), vec![1.0, 3.0]);
+        assert_eq!(d.corner_list(0), vec![(1.0, 90.0), (3.0, 90.0)]);
         assert_eq!(d.point_at(0, 1.5), [0.5, 1.0]);
         assert_eq!(d.point_at(0, -0.5), [0.5, 0.0]);
         let h = d.project([0.5, -2.0]);

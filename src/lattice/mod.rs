@@ -71,7 +71,7 @@ pub fn build(domain: &PlanarDomain, params: &LatticeParams) -> Result<(PlanarGri
             return Err(no_face());
         }
         let mut counts = SnapCounts { repair_dropped: snap_counts.repair_dropped, repair_rounds: round, ..Default::default() };
-        let (grid, bad) = snap::snap(&set, domain, |a, b| frame.node(a, b), &mut counts)?;
+        let (grid, bad) = snap::snap(&set, domain, |a, b| frame.node(a, b), frame.length, &mut counts)?;
         snap_counts = counts;
         if bad.is_empty() || round == snap::MAX_REPAIR_ROUNDS {
             let report = LatticeReport {

@@ -5,8 +5,11 @@
 //! 1. The loop is matched to the domain loop nearest to the majority of its nodes (each domain
 //!    loop takes at most one grid loop; a domain hole smaller than the lattice stays covered and is
 //!    reported).
-//! 2. **Corners first**: every outline corner pins the nearest still-unpinned node of the loop onto
-//!    itself, so outline corners become nodes.
+//! 2. **Corners first**: every outline corner pins one still-unpinned node of the loop onto itself,
+//!    so outline corners become nodes. The node minimises `d / l + 0.6 |k - theta / 60|`, `d` its
+//!    distance to the corner, `k` its number of triangles and `theta` the corner's interior angle
+//!    in degrees: a 90 degree corner prefers a node with two triangles (45 degrees each) over a
+//!    nearer one with three (30 degrees each).
 //! 3. Every other boundary node moves to its closest point on the loop (the smallest move), then
 //!    the arc-length parameters between two consecutive pins are made strictly increasing in loop
 //!    order with a gap of at least 0.3 of their mean spacing (forward then backward sweep; a uniform
@@ -76,6 +79,7 @@ pub(crate) fn snap(
     set: &KeptSet,
     domain: &PlanarDomain,
     node_at: impl Fn(i32, i32) -> Uv,
+    length: f64,
     counts: &mut SnapCounts,
 ) -> Result<(PlanarGrid, Vec<usize>)> {
     let kept: Vec<usize> = (0..set.kept.len()).filter(|&t| set.kept[t]).collect();
@@ -95,6 +99,12 @@ pub(crate) fn snap(
     let mut uv: Vec<Uv> = lattice.iter().map(|&[a, b]| node_at(a, b)).collect();
     let flat = TriMesh::new(uv.iter().map(|p| Point::new(p[0], p[1], 0.0)).collect(), triangles.clone());
     let topo = flat.topology().map_err(|e| Error::GridTopology { reason: format!("the clipped lattice is not a manifold ({e})") })?;
+    let mut fan_size = vec![0u32; uv.len()];
+    for t in &triangles {
+        for &v in t {
+            fan_size[v as usize] += 1;
+        }
+    }
     let mut loops = Vec::new();
     let mut used = vec![false; domain.loops.len()];
     for grid_loop in &topo.boundary_loops {
@@ -111,7 +121,7 @@ pub(crate) fn snap(
             });
         }
         used[k] = true;
-        loops.push(snap_loop(grid_loop, k, domain, &mut uv, counts)?);
+        loops.push(snap_loop(grid_loop, k, domain, &mut uv, &fan_size, length, counts)?);
     }
     counts.uncovered_loops = used.iter().filter(|u| !**u).count();
     let mut bad = Vec::new();
@@ -134,18 +144,30 @@ pub(crate) fn snap(
     Ok((PlanarGrid { uv, lattice, triangles, loops }, bad))
 }
 
-fn snap_loop(nodes: &[u32], k: usize, domain: &PlanarDomain, uv: &mut [Uv], counts: &mut SnapCounts) -> Result<GridLoop> {
+fn snap_loop(
+    nodes: &[u32],
+    k: usize,
+    domain: &PlanarDomain,
+    uv: &mut [Uv],
+    fan_size: &[u32],
+    length: f64,
+    counts: &mut SnapCounts,
+) -> Result<GridLoop> {
     let m = nodes.len();
     let period = domain.loop_length(k);
     let proj: Vec<f64> = nodes.iter().map(|&v| domain.project_onto_loop(uv[v as usize], k).s).collect();
     // Corners pin the nearest free node.
     let mut pins: Vec<(usize, f64)> = Vec::new();
-    let corner_params = domain.corner_params(k);
-    for &sigma in &corner_params {
+    let corner_params = domain.corner_list(k);
+    for &(sigma, theta) in &corner_params {
         let c = domain.point_at(k, sigma);
+        let cost = |i: usize| {
+            let v = nodes[i] as usize;
+            d2(uv[v], c).sqrt() / length + 0.6 * (fan_size[v] as f64 - theta / 60.0).abs()
+        };
         let best = (0..m)
             .filter(|i| !pins.iter().any(|p| p.0 == *i))
-            .min_by(|&x, &y| d2(uv[nodes[x] as usize], c).total_cmp(&d2(uv[nodes[y] as usize], c)).then(x.cmp(&y)));
+            .min_by(|&x, &y| cost(x).total_cmp(&cost(y)).then(x.cmp(&y)));
         match best {
             Some(i) => pins.push((i, sigma)),
             None => {

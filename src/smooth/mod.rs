@@ -1,0 +1,514 @@
+//! Mapping back and staged smoothing (paper section 2.1, steps 5-6).
+//!
+//! **R1** ([`map_back`]): every node of B3 goes to 3D through the flattening's inverse map, then
+//! onto M1: interior nodes to the closest point of M1, boundary nodes onto their boundary loop of M1,
+//! corner nodes onto the corner vertex of M1.
+//!
+//! **R2** ([`smooth`]): staged relaxation, boundary first, then interior, as the paper prescribes.
+//! Both stages descend the member-length variance `sum (|e| - mean)^2` (a particle-spring model with
+//! the current mean member length as rest length, Gauss-Seidel in node order):
+//! - stage 1 moves each boundary node along its boundary curve of M1 (the spring force's component
+//!   along the curve tangent), re-projected onto that curve; corners and fixed nodes are held;
+//! - stage 2 moves each interior node in the tangent plane of M1 (force minus its normal part),
+//!   re-projected onto M1.
+//!
+//! A move is halved (up to three times) or rejected when an incident triangle would fold (its
+//! normal against M1's normal) or lose quality below `min_angle_deg`. A sweep that raises the
+//! length CoV is undone and the strength halved, so R2's CoV never exceeds R1's.
+//!
+//! Stage 3 (a quality polish, not in the paper) visits the free nodes of triangles whose smallest
+//! angle is below `polish_angle_deg` (typically the fans at outline corners, where equal lengths
+//! do not mean good angles) and moves each, in its tangent plane or along its boundary curve, by a
+//! compass search that maximises the smallest angle of its triangles (optimisation-based smoothing
+//! in the sense of Freitag and Ollivier-Gooch, 1997). Only strict improvements are taken.
+
+pub mod project;
+
+pub use project::{SurfacePoint, SurfaceProjector};
+
+use crate::error::{Error, Result};
+use crate::lattice::{GridLoop, PlanarGrid, Uv};
+use crate::mesh::{Point, Vector};
+
+/// Options of the staged smoothing.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SmoothOptions {
+    /// Sweeps over the boundary nodes (stage 1); 0 skips the stage.
+    pub boundary_iterations: u32,
+    /// Sweeps over the interior nodes (stage 2); 0 skips the stage.
+    pub interior_iterations: u32,
+    /// Step size as a fraction of the Newton step of the spring energy, in (0, 1].
+    pub strength: f64,
+    /// Quality guard, degrees: a move may not push a triangle's smallest angle below
+    /// `min(min_angle_deg, its angle before the move)`.
+    pub min_angle_deg: f64,
+    /// Stage 3 polishes the nodes of triangles with a smallest angle below this, degrees
+    /// (0 skips the stage).
+    pub polish_angle_deg: f64,
+}
+
+impl Default for SmoothOptions {
+    fn default() -> Self {
+        SmoothOptions {
+            boundary_iterations: 6,
+            interior_iterations: 10,
+            strength: 0.8,
+            min_angle_deg: 20.0,
+            polish_angle_deg: 30.0,
+        }
+    }
+}
+
+impl SmoothOptions {
+    /// Checks the ranges.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] / [`Error::NonFinite`] for a strength outside (0, 1] or a guard
+    /// angle outside [0, 60].
+    pub fn validate(&self) -> Result<()> {
+        crate::error::ensure_finite("smoothing.strength", self.strength)?;
+        crate::error::ensure_finite("smoothing.min_angle_deg", self.min_angle_deg)?;
+        crate::error::ensure_finite("smoothing.polish_angle_deg", self.polish_angle_deg)?;
+        if !(self.strength > 0.0 && self.strength <= 1.0) {
+            return Err(Error::invalid("smoothing.strength", format!("must be in (0, 1], got {}", self.strength)));
+        }
+        for (name, v) in [("smoothing.min_angle_deg", self.min_angle_deg), ("smoothing.polish_angle_deg", self.polish_angle_deg)] {
+            if !(0.0..=60.0).contains(&v) {
+                return Err(Error::invalid(name, format!("must be in [0, 60] degrees, got {v}")));
+            }
+        }
+        if self.boundary_iterations > 10_000 || self.interior_iterations > 10_000 {
+            return Err(Error::invalid("smoothing iterations", "at most 10000 per stage"));
+        }
+        Ok(())
+    }
+}
+
+/// What the smoothing did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct SmoothReport {
+    /// Member-length coefficient of variation of R1.
+    pub cov_r1: f64,
+    /// After stage 1.
+    pub cov_boundary: f64,
+    /// After stage 2 (R2).
+    pub cov_r2: f64,
+    /// Sweeps kept in stage 1.
+    pub boundary_sweeps: u32,
+    /// Sweeps kept in stage 2.
+    pub interior_sweeps: u32,
+    /// Sweeps undone because they raised the CoV.
+    pub sweeps_undone: u32,
+    /// Node moves rejected by the fold / quality guard.
+    pub moves_rejected: usize,
+    /// Node moves halved by the guard.
+    pub moves_halved: usize,
+    /// Nodes moved by the quality polish (stage 3).
+    pub polished: usize,
+    /// Smallest triangle angle after stages 1-2 (before the polish), degrees.
+    pub min_angle_before_polish_deg: f64,
+    /// Smallest triangle angle of R2, degrees.
+    pub min_angle_deg: f64,
+}
+
+/// A grid on M1: positions, triangles, and what the smoothing must respect.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MappedGrid {
+    /// Node positions on M1 (model units).
+    pub positions: Vec<Point>,
+    /// Face of M1 under each node.
+    pub faces: Vec<u32>,
+    /// Triangles (from the lattice).
+    pub triangles: Vec<[u32; 3]>,
+    /// Boundary loops (from the lattice).
+    pub loops: Vec<GridLoop>,
+    /// Boundary loop of M1 for each grid loop.
+    pub m1_loops: Vec<usize>,
+    /// Held nodes: corners and fixed nodes.
+    pub held: Vec<bool>,
+}
+
+/// R1: maps B3 back onto M1. `to_surface` is the flattening's inverse map (flat point -> point on
+/// M2), `m1_loop_of` gives the M1 boundary loop of each domain loop.
+///
+/// # Errors
+/// [`Error::MapBackFailed`] when `to_surface` cannot map a node.
+pub fn map_back(
+    grid: &PlanarGrid,
+    to_surface: impl Fn(Uv) -> Option<Point>,
+    m1_loop_of: &[usize],
+    projector: &SurfaceProjector,
+) -> Result<MappedGrid> {
+    let n = grid.uv.len();
+    let mut positions = Vec::with_capacity(n);
+    let mut faces = Vec::with_capacity(n);
+    for (i, &p) in grid.uv.iter().enumerate() {
+        let q = to_surface(p).ok_or(Error::MapBackFailed { node: i, u: p[0], v: p[1] })?;
+        let s = projector.project(&q);
+        positions.push(s.point);
+        faces.push(s.face);
+    }
+    let mut held = vec![false; n];
+    let mut m1_loops = Vec::with_capacity(grid.loops.len());
+    for l in &grid.loops {
+        let k = m1_loop_of.get(l.domain_loop).copied().unwrap_or_else(|| projector.nearest_loop(&positions[l.nodes[0] as usize]));
+        m1_loops.push(k);
+        for (i, &v) in l.nodes.iter().enumerate() {
+            let v = v as usize;
+            let target = if l.corners[i] { projector.nearest_corner(&positions[v], k) } else { None };
+            let s = match target {
+                Some(c) => {
+                    held[v] = true;
+                    SurfacePoint { point: c, face: projector.project(&c).face }
+                }
+                None => projector.project_onto_boundary(&positions[v], k),
+            };
+            positions[v] = s.point;
+            faces[v] = s.face;
+        }
+    }
+    Ok(MappedGrid { positions, faces, triangles: grid.triangles.clone(), loops: grid.loops.clone(), m1_loops, held })
+}
+
+/// Node adjacency: neighbours and incident triangles, CSR, sorted.
+#[derive(Debug, Clone)]
+pub(crate) struct Adjacency {
+    nb_off: Vec<u32>,
+    nb: Vec<u32>,
+    tri_off: Vec<u32>,
+    tri: Vec<u32>,
+}
+
+impl Adjacency {
+    pub(crate) fn new(n: usize, triangles: &[[u32; 3]]) -> Self {
+        let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(triangles.len() * 6);
+        let mut incid: Vec<(u32, u32)> = Vec::with_capacity(triangles.len() * 3);
+        for (f, t) in triangles.iter().enumerate() {
+            for i in 0..3 {
+                let (a, b) = (t[i], t[(i + 1) % 3]);
+                pairs.push((a, b));
+                pairs.push((b, a));
+                incid.push((t[i], f as u32));
+            }
+        }
+        pairs.sort_unstable();
+        pairs.dedup();
+        incid.sort_unstable();
+        let csr = |items: &[(u32, u32)]| {
+            let mut off = vec![0u32; n + 1];
+            for &(a, _) in items {
+                off[a as usize + 1] += 1;
+            }
+            for i in 0..n {
+                off[i + 1] += off[i];
+            }
+            (off, items.iter().map(|p| p.1).collect::<Vec<u32>>())
+        };
+        let (nb_off, nb) = csr(&pairs);
+        let (tri_off, tri) = csr(&incid);
+        Adjacency { nb_off, nb, tri_off, tri }
+    }
+
+    pub(crate) fn neighbours(&self, v: usize) -> &[u32] {
+        &self.nb[self.nb_off[v] as usize..self.nb_off[v + 1] as usize]
+    }
+
+    pub(crate) fn triangles(&self, v: usize) -> &[u32] {
+        &self.tri[self.tri_off[v] as usize..self.tri_off[v + 1] as usize]
+    }
+}
+
+/// Member-length statistics `(mean, coefficient of variation)` of the unique edges in `adj`.
+pub(crate) fn length_stats(positions: &[Point], adj: &Adjacency) -> (f64, f64) {
+    let (mut n, mut sum, mut sum2) = (0usize, 0.0, 0.0);
+    for v in 0..positions.len() {
+        for &w in adj.neighbours(v) {
+            if (w as usize) > v {
+                let len = (positions[w as usize] - positions[v]).norm();
+                n += 1;
+                sum += len;
+                sum2 += len * len;
+            }
+        }
+    }
+    if n == 0 {
+        return (0.0, 0.0);
+    }
+    let mean = sum / n as f64;
+    let var = (sum2 / n as f64 - mean * mean).max(0.0);
+    (mean, if mean > 0.0 { var.sqrt() / mean } else { 0.0 })
+}
+
+/// R2: staged smoothing of a mapped grid in place.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for options out of range (see [`SmoothOptions::validate`]).
+pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &SmoothOptions) -> Result<SmoothReport> {
+    opts.validate()?;
+    let n = grid.positions.len();
+    let adj = Adjacency::new(n, &grid.triangles);
+    let mut report = SmoothReport::default();
+    let (_, cov) = length_stats(&grid.positions, &adj);
+    report.cov_r1 = cov;
+    // Stage 1: boundary nodes along their curves.
+    let mut boundary: Vec<(usize, usize, usize, usize)> = Vec::new(); // (node, prev, next, m1 loop)
+    for (l, lp) in grid.loops.iter().enumerate() {
+        let m = lp.nodes.len();
+        for i in 0..m {
+            let v = lp.nodes[i] as usize;
+            if !grid.held[v] {
+                boundary.push((v, lp.nodes[(i + m - 1) % m] as usize, lp.nodes[(i + 1) % m] as usize, grid.m1_loops[l]));
+            }
+        }
+    }
+    let guard_cos = opts.min_angle_deg.to_radians().cos();
+    let mut ctx = Sweep { adj: &adj, projector, guard_cos, report: &mut report };
+    let (sweeps, cov) = relax(grid, &mut ctx, opts, opts.boundary_iterations, cov, |grid, ctx, strength| {
+        let mean = length_stats(&grid.positions, ctx.adj).0;
+        for &(v, prev, next, k) in &boundary {
+            let p = grid.positions[v];
+            let tangent = (grid.positions[next] - grid.positions[prev]).normalize();
+            let (force, stiffness) = spring_force(&grid.positions, ctx.adj, v, mean, Some(&tangent));
+            let step = tangent * (strength * force.dot(&tangent) / stiffness.max(0.5));
+            ctx.try_move(grid, v, p + step, |q, _| ctx.projector.project_onto_boundary(q, k));
+        }
+    });
+    report.boundary_sweeps = sweeps;
+    report.cov_boundary = cov;
+    // Stage 2: interior nodes in the tangent plane.
+    let on_boundary: Vec<bool> = {
+        let mut b = grid.held.clone();
+        for lp in &grid.loops {
+            for &v in &lp.nodes {
+                b[v as usize] = true;
+            }
+        }
+        b
+    };
+    let interior: Vec<usize> = (0..n).filter(|&v| !on_boundary[v]).collect();
+    let mut ctx = Sweep { adj: &adj, projector, guard_cos, report: &mut report };
+    let (sweeps, cov) = relax(grid, &mut ctx, opts, opts.interior_iterations, cov, |grid, ctx, strength| {
+        let mean = length_stats(&grid.positions, ctx.adj).0;
+        for &v in &interior {
+            let p = grid.positions[v];
+            let normal = ctx.projector.normal(grid.faces[v]);
+            let (force, _) = spring_force(&grid.positions, ctx.adj, v, mean, None);
+            let tangential = force - normal * force.dot(&normal);
+            let k = ctx.adj.neighbours(v).len().max(1) as f64;
+            let step = tangential * (strength * 2.0 / k);
+            let hint = grid.faces[v];
+            ctx.try_move(grid, v, p + step, |q, _| ctx.projector.project_near(q, hint));
+        }
+    });
+    report.interior_sweeps = sweeps;
+    report.min_angle_before_polish_deg = min_angle_of(grid);
+    // Stage 3: quality polish.
+    if opts.polish_angle_deg > 0.0 {
+        let tangents: Vec<Option<(usize, usize, usize)>> = {
+            let mut t = vec![None; n];
+            for &(v, prev, next, k) in &boundary {
+                t[v] = Some((prev, next, k));
+            }
+            t
+        };
+        let polish_cos = opts.polish_angle_deg.to_radians().cos();
+        let scale = length_stats(&grid.positions, &adj).0;
+        for _pass in 0..3 {
+            let mut candidates: Vec<usize> = Vec::new();
+            for t in &grid.triangles {
+                if max_cos(&grid.positions, *t) > polish_cos {
+                    candidates.extend(t.iter().map(|&v| v as usize).filter(|&v| !grid.held[v] && (tangents[v].is_some() || !on_boundary[v])));
+                }
+            }
+            candidates.sort_unstable();
+            candidates.dedup();
+            if candidates.is_empty() {
+                break;
+            }
+            for v in candidates {
+                if polish_node(grid, &adj, projector, v, tangents[v], scale) {
+                    report.polished += 1;
+                }
+            }
+        }
+    }
+    report.cov_r2 = length_stats(&grid.positions, &adj).1;
+    report.min_angle_deg = min_angle_of(grid);
+    Ok(report)
+}
+
+/// Smallest triangle angle of the grid, degrees.
+fn min_angle_of(grid: &MappedGrid) -> f64 {
+    let worst = grid.triangles.iter().map(|t| max_cos(&grid.positions, *t)).fold(-1.0f64, f64::max);
+    worst.clamp(-1.0, 1.0).acos().to_degrees()
+}
+
+/// Compass search on node `v` maximising the smallest angle of its triangles (see stage 3). Returns
+/// true when the node moved.
+fn polish_node(
+    grid: &mut MappedGrid,
+    adj: &Adjacency,
+    projector: &SurfaceProjector,
+    v: usize,
+    boundary: Option<(usize, usize, usize)>,
+    scale: f64,
+) -> bool {
+    let score = |grid: &MappedGrid, face: u32| -> f64 {
+        let mut worst = -1.0f64;
+        for &t in adj.triangles(v) {
+            let tri = grid.triangles[t as usize];
+            let [a, b, c] = tri.map(|i| grid.positions[i as usize]);
+            let normal = (b - a).cross(&(c - a));
+            let surface = projector.normal(grid.faces[tri[0] as usize]) + projector.normal(face);
+            if normal.dot(&surface) <= 0.0 {
+                return f64::INFINITY;
+            }
+            worst = worst.max(max_cos(&grid.positions, tri));
+        }
+        worst
+    };
+    let start = grid.positions[v];
+    let mut best = (score(grid, grid.faces[v]), start, grid.faces[v]);
+    let directions: Vec<Vector> = match boundary {
+        Some((prev, next, _)) => {
+            let t = (grid.positions[next] - grid.positions[prev]).normalize();
+            vec![t, -t]
+        }
+        None => {
+            let n = projector.normal(grid.faces[v]);
+            let seed = if n.x.abs() < 0.9 { Vector::x() } else { Vector::y() };
+            let t1 = n.cross(&seed).normalize();
+            let t2 = n.cross(&t1);
+            (0..8).map(|k| {
+                let a = k as f64 * std::f64::consts::FRAC_PI_4;
+                t1 * a.cos() + t2 * a.sin()
+            })
+            .collect()
+        }
+    };
+    let mut step = 0.2 * scale;
+    for _ in 0..5 {
+        let mut improved = true;
+        while improved {
+            improved = false;
+            let centre = best.1;
+            for d in &directions {
+                let q = centre + d * step;
+                let s = match boundary {
+                    Some((_, _, k)) => projector.project_onto_boundary(&q, k),
+                    None => projector.project_near(&q, best.2),
+                };
+                grid.positions[v] = s.point;
+                let sc = score(grid, s.face);
+                if sc < best.0 - 1e-12 {
+                    best = (sc, s.point, s.face);
+                    improved = true;
+                }
+            }
+        }
+        step *= 0.5;
+    }
+    grid.positions[v] = best.1;
+    grid.faces[v] = best.2;
+    best.1 != start
+}
+
+/// Runs up to `iterations` sweeps, undoing (and halving the strength after) a sweep that raises
+/// the CoV. Returns the sweeps kept and the final CoV.
+fn relax(
+    grid: &mut MappedGrid,
+    ctx: &mut Sweep<'_>,
+    opts: &SmoothOptions,
+    iterations: u32,
+    mut cov: f64,
+    sweep: impl Fn(&mut MappedGrid, &mut Sweep<'_>, f64),
+) -> (u32, f64) {
+    let mut strength = opts.strength;
+    let mut kept = 0;
+    for _ in 0..iterations {
+        let saved = (grid.positions.clone(), grid.faces.clone());
+        sweep(grid, ctx, strength);
+        let (_, new_cov) = length_stats(&grid.positions, ctx.adj);
+        if new_cov < cov {
+            cov = new_cov;
+            kept += 1;
+        } else {
+            grid.positions = saved.0;
+            grid.faces = saved.1;
+            ctx.report.sweeps_undone += 1;
+            strength *= 0.5;
+            if strength < opts.strength / 8.0 {
+                break;
+            }
+        }
+    }
+    (kept, cov)
+}
+
+/// Spring force on node `v` towards rest length `mean`, and the stiffness along `direction`
+/// (sum of squared direction cosines; for `None` the count of neighbours).
+fn spring_force(positions: &[Point], adj: &Adjacency, v: usize, mean: f64, direction: Option<&Vector>) -> (Vector, f64) {
+    let p = positions[v];
+    let mut force = Vector::zeros();
+    let mut stiffness = 0.0;
+    for &w in adj.neighbours(v) {
+        let e = positions[w as usize] - p;
+        let len = e.norm();
+        if len > 0.0 {
+            let dir = e / len;
+            force += dir * (len - mean);
+            stiffness += direction.map_or(1.0, |d| dir.dot(d).powi(2));
+        }
+    }
+    (force, stiffness)
+}
+
+struct Sweep<'a> {
+    adj: &'a Adjacency,
+    projector: &'a SurfaceProjector,
+    guard_cos: f64,
+    report: &'a mut SmoothReport,
+}
+
+impl Sweep<'_> {
+    /// Moves node `v` towards `target` (projected by `project`), halving the step up to three times
+    /// while an incident triangle would fold or lose quality.
+    fn try_move(&mut self, grid: &mut MappedGrid, v: usize, target: Point, project: impl Fn(&Point, u32) -> SurfacePoint) {
+        let start = grid.positions[v];
+        let before: Vec<f64> = self.adj.triangles(v).iter().map(|&t| max_cos(&grid.positions, grid.triangles[t as usize])).collect();
+        let mut step = target - start;
+        for attempt in 0..4 {
+            let s = project(&(start + step), grid.faces[v]);
+            grid.positions[v] = s.point;
+            let ok = self.adj.triangles(v).iter().zip(&before).all(|(&t, &cos_before)| {
+                let tri = grid.triangles[t as usize];
+                let [a, b, c] = tri.map(|i| grid.positions[i as usize]);
+                let normal = (b - a).cross(&(c - a));
+                let surface = self.projector.normal(grid.faces[tri[0] as usize]) + self.projector.normal(s.face);
+                normal.dot(&surface) > 0.0 && max_cos(&grid.positions, tri) <= self.guard_cos.max(cos_before)
+            });
+            if ok {
+                grid.faces[v] = s.face;
+                if attempt > 0 {
+                    self.report.moves_halved += 1;
+                }
+                return;
+            }
+            step *= 0.5;
+        }
+        grid.positions[v] = start;
+        self.report.moves_rejected += 1;
+    }
+}
+
+/// Largest cosine of a triangle's three angles (the cosine of its smallest angle).
+pub(crate) fn max_cos(positions: &[Point], t: [u32; 3]) -> f64 {
+    let p = t.map(|i| positions[i as usize]);
+    let mut best = -1.0f64;
+    for i in 0..3 {
+        let (u, w) = (p[(i + 1) % 3] - p[i], p[(i + 2) % 3] - p[i]);
+        let d = u.norm() * w.norm();
+        best = best.max(if d > 0.0 { u.dot(&w) / d } else { 1.0 });
+    }
+    best
+}
