@@ -115,16 +115,17 @@ impl Surface {
         &self.options
     }
 
-    /// Maps a flat point to M2 (barycentric interpolation on the flat face holding it); `None`
-    /// when it is farther than `tolerance` from the flat mesh.
-    pub fn map_to_surface(&self, p: Uv, tolerance: f64) -> Option<Point> {
-        let (face, bary, distance) = self.domain.locate_clamped(p);
-        if distance > tolerance {
+    /// Maps a flat point to M2 (barycentric interpolation on the flat face holding it, found from
+    /// `hint` when given) and returns it with that face; `None` when it is farther than `tolerance`
+    /// from the flat mesh.
+    pub fn map_to_surface(&self, p: Uv, tolerance: f64, hint: Option<u32>) -> Option<(Point, u32)> {
+        let hit = self.domain.locate_clamped(p, hint);
+        if hit.distance_squared > tolerance * tolerance {
             return None;
         }
-        let t = self.m2.triangles[face as usize];
-        let q = t.iter().zip(bary).fold(nalgebra::Vector3::zeros(), |acc, (&v, w)| acc + self.m2.positions[v as usize].coords * w);
-        Some(Point::from(q))
+        let t = self.m2.triangles[hit.face as usize];
+        let q = t.iter().zip(hit.bary).fold(nalgebra::Vector3::zeros(), |acc, (&v, w)| acc + self.m2.positions[v as usize].coords * w);
+        Some((Point::from(q), hit.face))
     }
 
     /// One grid evaluation: lattice B1 -> B2 -> B3, map back R1, staged smoothing R2, metrics.
@@ -137,7 +138,13 @@ impl Surface {
         params.validate()?;
         let (planar, lattice_report) = lattice::build(&self.domain, &params.lattice())?;
         let tolerance = 1e-6 * params.length;
-        let mut mapped = smooth::map_back(&planar, |p| self.map_to_surface(p, tolerance), &self.m1_loop_of, &self.projector)?;
+        let last_face = std::cell::Cell::new(None);
+        let to_surface = |p: Uv| {
+            let (q, face) = self.map_to_surface(p, tolerance, last_face.get())?;
+            last_face.set(Some(face));
+            Some(q)
+        };
+        let mut mapped = smooth::map_back(&planar, to_surface, &self.m1_loop_of, &self.projector)?;
         for q in &params.fixed_points {
             let q = Point::new(q[0], q[1], q[2]);
             let nearest = (0..mapped.positions.len())

@@ -3,7 +3,8 @@
 //! projection onto a loop, arc-length parametrisation, area centroid).
 
 use crate::error::{Error, Result};
-use crate::mesh::{BoundaryCurves, Point, SegmentBvh, TriMesh, TriangleBvh};
+use crate::mesh::{BoundaryCurves, Point, SegmentBvh, TriMesh};
+use crate::smooth::{FaceWalker, SurfacePoint};
 
 /// A planar point or vector (model units).
 pub type Uv = [f64; 2];
@@ -28,7 +29,7 @@ pub struct PlanarDomain {
     arc: Vec<Vec<f64>>,
     segments: SegmentBvh,
     segment_first: Vec<usize>,
-    faces: TriangleBvh,
+    faces: FaceWalker,
     area: f64,
     centroid: Uv,
 }
@@ -108,7 +109,7 @@ impl PlanarDomain {
         segment_first.push(segs.len());
         let segments = SegmentBvh::new(seg_points, segs);
         let flat = TriMesh::new(points.iter().map(|p| Point::new(p[0], p[1], 0.0)).collect(), triangles.clone());
-        let faces = TriangleBvh::new(&flat);
+        let faces = FaceWalker::new(&flat, &flat.topology()?);
         let (mut area, mut cx, mut cy) = (0.0, 0.0, 0.0);
         for t in &triangles {
             let [a, b, c] = t.map(|v| points[v as usize]);
@@ -165,13 +166,17 @@ impl PlanarDomain {
 
     /// True when `p` lies on a flat triangle (within `tol` model units).
     pub fn contains(&self, p: Uv, tol: f64) -> bool {
-        self.faces.closest_point(&Point::new(p[0], p[1], 0.0)).is_some_and(|h| h.distance_squared <= tol * tol)
+        self.faces.project(&Point::new(p[0], p[1], 0.0)).distance_squared <= tol * tol
     }
 
-    /// Flat face holding `p` and its barycentric coordinates (the closest face when `p` is outside).
-    pub fn locate_clamped(&self, p: Uv) -> (u32, [f64; 3], f64) {
-        let h = self.faces.closest_point(&Point::new(p[0], p[1], 0.0)).expect("a domain has faces");
-        (h.face, h.bary, h.distance_squared.sqrt())
+    /// Flat face holding `p` with barycentric coordinates (the closest face when `p` is outside);
+    /// with `hint`, by a walk from that face.
+    pub fn locate_clamped(&self, p: Uv, hint: Option<u32>) -> SurfacePoint {
+        let q = Point::new(p[0], p[1], 0.0);
+        match hint {
+            Some(f) => self.faces.project_near(&q, f),
+            None => self.faces.project(&q),
+        }
     }
 
     /// Closest point on any loop.

@@ -24,7 +24,7 @@
 
 pub mod project;
 
-pub use project::{SurfacePoint, SurfaceProjector};
+pub use project::{FaceWalker, SurfacePoint, SurfaceProjector};
 
 use crate::error::{Error, Result};
 use crate::lattice::{GridLoop, PlanarGrid, Uv};
@@ -50,9 +50,9 @@ pub struct SmoothOptions {
 impl Default for SmoothOptions {
     fn default() -> Self {
         SmoothOptions {
-            boundary_iterations: 6,
-            interior_iterations: 10,
-            strength: 0.8,
+            boundary_iterations: 4,
+            interior_iterations: 8,
+            strength: 1.0,
             min_angle_deg: 20.0,
             polish_angle_deg: 30.0,
         }
@@ -144,7 +144,11 @@ pub fn map_back(
     let mut faces = Vec::with_capacity(n);
     for (i, &p) in grid.uv.iter().enumerate() {
         let q = to_surface(p).ok_or(Error::MapBackFailed { node: i, u: p[0], v: p[1] })?;
-        let s = projector.project(&q);
+        // Nodes come row by row, so the previous node's face is a good start for the walk.
+        let s = match faces.last() {
+            Some(&hint) => projector.project_near(&q, hint),
+            None => projector.project(&q),
+        };
         positions.push(s.point);
         faces.push(s.face);
     }
@@ -159,9 +163,9 @@ pub fn map_back(
             let s = match target {
                 Some(c) => {
                     held[v] = true;
-                    SurfacePoint { point: c, face: projector.project(&c).face }
+                    SurfacePoint { point: c, ..projector.project_near(&c, faces[v]) }
                 }
-                None => projector.project_onto_boundary(&positions[v], k),
+                None => projector.project_onto_boundary(&positions[v], k, faces[v]),
             };
             positions[v] = s.point;
             faces[v] = s.face;
@@ -262,7 +266,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
         }
     }
     let guard_cos = opts.min_angle_deg.to_radians().cos();
-    let mut ctx = Sweep { adj: &adj, projector, guard_cos, report: &mut report };
+    let mut ctx = Sweep { adj: &adj, projector, guard_cos, report: &mut report, tri_cos: Vec::new() };
     let (sweeps, cov) = relax(grid, &mut ctx, opts, opts.boundary_iterations, cov, |grid, ctx, strength| {
         let mean = length_stats(&grid.positions, ctx.adj).0;
         for &(v, prev, next, k) in &boundary {
@@ -270,7 +274,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
             let tangent = (grid.positions[next] - grid.positions[prev]).normalize();
             let (force, stiffness) = spring_force(&grid.positions, ctx.adj, v, mean, Some(&tangent));
             let step = tangent * (strength * force.dot(&tangent) / stiffness.max(0.5));
-            ctx.try_move(grid, v, p + step, |q, _| ctx.projector.project_onto_boundary(q, k));
+            ctx.try_move(grid, v, p + step, |q, hint| ctx.projector.project_onto_boundary(q, k, hint));
         }
     });
     report.boundary_sweeps = sweeps;
@@ -286,8 +290,8 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
         b
     };
     let interior: Vec<usize> = (0..n).filter(|&v| !on_boundary[v]).collect();
-    let mut ctx = Sweep { adj: &adj, projector, guard_cos, report: &mut report };
-    let (sweeps, cov) = relax(grid, &mut ctx, opts, opts.interior_iterations, cov, |grid, ctx, strength| {
+    let mut ctx = Sweep { adj: &adj, projector, guard_cos, report: &mut report, tri_cos: Vec::new() };
+    let (sweeps, _) = relax(grid, &mut ctx, opts, opts.interior_iterations, cov, |grid, ctx, strength| {
         let mean = length_stats(&grid.positions, ctx.adj).0;
         for &v in &interior {
             let p = grid.positions[v];
@@ -395,7 +399,7 @@ fn polish_node(
             for d in &directions {
                 let q = centre + d * step;
                 let s = match boundary {
-                    Some((_, _, k)) => projector.project_onto_boundary(&q, k),
+                    Some((_, _, k)) => projector.project_onto_boundary(&q, k, best.2),
                     None => projector.project_near(&q, best.2),
                 };
                 grid.positions[v] = s.point;
@@ -427,6 +431,7 @@ fn relax(
     let mut kept = 0;
     for _ in 0..iterations {
         let saved = (grid.positions.clone(), grid.faces.clone());
+        ctx.tri_cos = grid.triangles.iter().map(|t| max_cos(&grid.positions, *t)).collect();
         sweep(grid, ctx, strength);
         let (_, new_cov) = length_stats(&grid.positions, ctx.adj);
         if new_cov < cov {
@@ -468,6 +473,8 @@ struct Sweep<'a> {
     projector: &'a SurfaceProjector,
     guard_cos: f64,
     report: &'a mut SmoothReport,
+    /// Cosine of the smallest angle of each triangle, kept current during a sweep.
+    tri_cos: Vec<f64>,
 }
 
 impl Sweep<'_> {
@@ -475,20 +482,27 @@ impl Sweep<'_> {
     /// while an incident triangle would fold or lose quality.
     fn try_move(&mut self, grid: &mut MappedGrid, v: usize, target: Point, project: impl Fn(&Point, u32) -> SurfacePoint) {
         let start = grid.positions[v];
-        let before: Vec<f64> = self.adj.triangles(v).iter().map(|&t| max_cos(&grid.positions, grid.triangles[t as usize])).collect();
         let mut step = target - start;
+        let mut after = [0.0f64; 12];
         for attempt in 0..4 {
             let s = project(&(start + step), grid.faces[v]);
             grid.positions[v] = s.point;
-            let ok = self.adj.triangles(v).iter().zip(&before).all(|(&t, &cos_before)| {
+            let ok = self.adj.triangles(v).iter().enumerate().all(|(i, &t)| {
                 let tri = grid.triangles[t as usize];
                 let [a, b, c] = tri.map(|i| grid.positions[i as usize]);
                 let normal = (b - a).cross(&(c - a));
                 let surface = self.projector.normal(grid.faces[tri[0] as usize]) + self.projector.normal(s.face);
-                normal.dot(&surface) > 0.0 && max_cos(&grid.positions, tri) <= self.guard_cos.max(cos_before)
+                let cos = max_cos(&grid.positions, tri);
+                if i < after.len() {
+                    after[i] = cos;
+                }
+                normal.dot(&surface) > 0.0 && cos <= self.guard_cos.max(self.tri_cos[t as usize])
             });
             if ok {
                 grid.faces[v] = s.face;
+                for (i, &t) in self.adj.triangles(v).iter().enumerate() {
+                    self.tri_cos[t as usize] = if i < after.len() { after[i] } else { max_cos(&grid.positions, grid.triangles[t as usize]) };
+                }
                 if attempt > 0 {
                     self.report.moves_halved += 1;
                 }
