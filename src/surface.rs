@@ -9,6 +9,19 @@ use crate::metrics::{GridMetrics, MetricsOptions};
 use crate::smooth::{self, SmoothReport, SurfaceProjector};
 use serde::Serialize;
 
+/// Length in metres of the model unit `name`: "mm", "cm" or "m".
+///
+/// # Errors
+/// [`Error::UnknownName`] for any other name.
+pub fn model_unit_m(name: &str) -> Result<f64> {
+    match name {
+        "mm" => Ok(0.001),
+        "cm" => Ok(0.01),
+        "m" => Ok(1.0),
+        _ => Err(Error::UnknownName { kind: "model unit".into(), name: name.into(), known: "mm, cm, m".into() }),
+    }
+}
+
 /// Options of a prepared surface.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct SurfaceOptions {

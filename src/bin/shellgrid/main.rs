@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 mod common;
 // [subcommand modules]
+mod grid;
 
 /// Structured triangular gridshells on free-form roofs.
 #[derive(Parser)]
@@ -16,12 +17,15 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Structured triangular grid on a roof: lattice, snap, map back, smooth, metrics.
+    Grid(grid::Args),
     // [subcommands]
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: common::CliResult = match cli.command {
+        Command::Grid(args) => grid::run(args),
         // [dispatch]
     };
     match result {
