@@ -123,6 +123,61 @@
 #define SG_ERR_UNREFERENCED_VERTEX 29
 
 /**
+ * The grid length is zero or negative.
+ */
+#define SG_ERR_GRID_LENGTH 90
+
+/**
+ * Given lattice counts nx, ny do not cover the surface (the message names counts that would).
+ */
+#define SG_ERR_LATTICE_TOO_SMALL 91
+
+/**
+ * No lattice triangle lies on the surface (grid length too large).
+ */
+#define SG_ERR_NO_FACE_SURVIVES 92
+
+/**
+ * The lattice anchor is not on the flat surface.
+ */
+#define SG_ERR_ANCHOR_OFF_SURFACE 93
+
+/**
+ * The clipped lattice cannot follow the outline (a part narrower than about one member).
+ */
+#define SG_ERR_GRID_TOPOLOGY 94
+
+/**
+ * A grid node could not be mapped back onto the surface.
+ */
+#define SG_ERR_MAP_BACK_FAILED 95
+
+/**
+ * Node flag (`sg_grid_node_flags`): interior node.
+ */
+#define SG_NODE_INTERIOR 0
+
+/**
+ * Node flag: boundary node.
+ */
+#define SG_NODE_BOUNDARY 1
+
+/**
+ * Node flag: boundary node on an outline corner.
+ */
+#define SG_NODE_CORNER 2
+
+/**
+ * Opaque handle to a grid and its report. Create with `sg_grid_new`, release with `sg_grid_free`.
+ */
+typedef struct SgGrid SgGrid;
+
+/**
+ * Opaque handle to a prepared surface. Create with `sg_surface_new`, release with `sg_surface_free`.
+ */
+typedef struct SgSurface SgSurface;
+
+/**
  * Summary of a valid mesh, filled by `sg_mesh_validate`.
  */
 typedef struct SgMeshInfo {
@@ -214,6 +269,201 @@ typedef struct SgBuiltinSurfaceInfo {
   double grid_length;
 } SgBuiltinSurfaceInfo;
 
+/**
+ * Parameters of `sg_grid_new`; fill with `sg_grid_params_default`, then set `length`.
+ */
+typedef struct SgGridParams {
+  /**
+   * Set to `sizeof(SgGridParams)`.
+   */
+  uint32_t struct_size;
+  /**
+   * Non-zero: use `anchor` as the base point Pt; zero: the area centroid of the flat surface.
+   */
+  int32_t has_anchor;
+  /**
+   * Member length l, model units (> 0). Default 1.
+   */
+  double length;
+  /**
+   * Clockwise lattice rotation, degrees (any finite value; period 60).
+   */
+  double angle_deg;
+  /**
+   * Offset of the generation point from the anchor along x, model units.
+   */
+  double dx;
+  /**
+   * Offset of the generation point from the anchor along y, model units.
+   */
+  double dy;
+  /**
+   * Anchor Pt in the flat domain (used when `has_anchor` is non-zero).
+   */
+  double anchor[2];
+  /**
+   * Lattice cells along the first lattice direction (0 = automatic).
+   */
+  uint32_t nx;
+  /**
+   * Lattice cell rows (0 = automatic).
+   */
+  uint32_t ny;
+  /**
+   * Smoothing sweeps over boundary nodes.
+   */
+  uint32_t boundary_iterations;
+  /**
+   * Smoothing sweeps over interior nodes.
+   */
+  uint32_t interior_iterations;
+  /**
+   * Smoothing step, (0, 1].
+   */
+  double strength;
+  /**
+   * Smoothing quality guard, degrees.
+   */
+  double min_angle_deg;
+  /**
+   * Quality polish threshold, degrees (0 = no polish).
+   */
+  double polish_angle_deg;
+  /**
+   * Points (`3 * n_fixed_points` doubles, model units) whose nearest nodes are held; may be NULL
+   * when `n_fixed_points` is 0.
+   */
+  const double *fixed_points;
+  /**
+   * Number of fixed points.
+   */
+  size_t n_fixed_points;
+} SgGridParams;
+
+/**
+ * Flat summary of a grid's metrics, filled by `sg_grid_metrics` (lengths in model units).
+ */
+typedef struct SgGridMetrics {
+  /**
+   * Set to `sizeof(SgGridMetrics)`.
+   */
+  uint32_t struct_size;
+  /**
+   * Number of node types (distinct valences).
+   */
+  uint32_t node_types;
+  /**
+   * Nodes.
+   */
+  uint64_t n_nodes;
+  /**
+   * Interior nodes.
+   */
+  uint64_t n_interior;
+  /**
+   * Interior nodes with valence other than 6.
+   */
+  uint64_t n_irregular_interior;
+  /**
+   * Members.
+   */
+  uint64_t n_members;
+  /**
+   * Triangles.
+   */
+  uint64_t n_triangles;
+  /**
+   * Member length types at the surface's tolerance.
+   */
+  uint64_t member_length_types;
+  /**
+   * Total member length.
+   */
+  double member_total_length;
+  /**
+   * Mean member length.
+   */
+  double member_mean;
+  /**
+   * Standard deviation of member lengths.
+   */
+  double member_std;
+  /**
+   * Coefficient of variation r = std / mean.
+   */
+  double member_cov;
+  /**
+   * Shortest member.
+   */
+  double member_min;
+  /**
+   * Longest member.
+   */
+  double member_max;
+  /**
+   * Mean triangle shape factor (1 = equilateral).
+   */
+  double shape_mean;
+  /**
+   * Smallest shape factor.
+   */
+  double shape_min;
+  /**
+   * Smallest triangle angle, degrees.
+   */
+  double min_angle_deg;
+  /**
+   * Largest triangle angle, degrees.
+   */
+  double max_angle_deg;
+  /**
+   * Mean grid-line kink at regular interior nodes, degrees.
+   */
+  double kink_mean_deg;
+  /**
+   * Largest kink, degrees.
+   */
+  double kink_max_deg;
+  /**
+   * Largest node distance to the surface.
+   */
+  double max_node_distance;
+  /**
+   * Hausdorff distance between grid boundary and surface boundary.
+   */
+  double boundary_hausdorff;
+  /**
+   * Grid surface area, model units squared.
+   */
+  double area;
+} SgGridMetrics;
+
+/**
+ * Parameters of `sg_surface_new`; fill with `sg_surface_params_default`.
+ */
+typedef struct SgSurfaceParams {
+  /**
+   * Set to `sizeof(SgSurfaceParams)`.
+   */
+  uint32_t struct_size;
+  /**
+   * Padding, keep 0.
+   */
+  uint32_t reserved;
+  /**
+   * Length of one model unit in metres (0.001 for millimetres). Default 1.
+   */
+  double model_unit_m;
+  /**
+   * Boundary vertices turning by more than this are outline corners, degrees. Default 30.
+   */
+  double feature_angle_deg;
+  /**
+   * Member length-type tolerance of the metrics, metres. Default 0.001.
+   */
+  double length_tolerance_m;
+} SgSurfaceParams;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -296,6 +546,126 @@ int32_t sg_builtin_surface_supports(const char *name,
                                     double *xyz,
                                     size_t capacity,
                                     size_t *n_points);
+
+/**
+ * An `SgGridParams` with `struct_size` set and the defaults (length 1).
+ */
+struct SgGridParams sg_grid_params_default(void);
+
+/**
+ * An `SgGridMetrics` with `struct_size` set and everything else zero.
+ */
+struct SgGridMetrics sg_grid_metrics_default(void);
+
+/**
+ * Evaluates one grid on `surface` (lattice, snap, map back, smooth, metrics) and writes a new handle
+ * to `*out`. Errors: `SG_ERR_GRID_LENGTH` (l <= 0), `SG_ERR_NON_FINITE`, `SG_ERR_LATTICE_TOO_SMALL`
+ * (the message names counts that would cover), `SG_ERR_NO_FACE_SURVIVES`, `SG_ERR_ANCHOR_OFF_SURFACE`,
+ * `SG_ERR_GRID_TOPOLOGY`, `SG_ERR_INVALID_ARGUMENT`, `SG_ERR_TOO_LARGE`, `SG_ERR_NULL_POINTER`,
+ * `SG_ERR_STRUCT_SIZE`.
+ */
+int32_t sg_grid_new(const struct SgSurface *surface,
+                    const struct SgGridParams *params,
+                    struct SgGrid **out_grid);
+
+/**
+ * Releases a grid; `NULL` is a no-op.
+ */
+void sg_grid_free(struct SgGrid *grid);
+
+/**
+ * Copies node positions: `xyz` receives `3 * n_nodes` doubles (capacity in doubles); with `xyz`
+ * NULL only `*n_nodes` is written.
+ */
+int32_t sg_grid_nodes(const struct SgGrid *grid, double *xyz, size_t capacity, size_t *n_nodes);
+
+/**
+ * Copies triangles: `tri` receives `3 * n_tri` node indices (capacity in indices); with `tri` NULL
+ * only `*n_tri` is written.
+ */
+int32_t sg_grid_triangles(const struct SgGrid *grid, uint32_t *tri, size_t capacity, size_t *n_tri);
+
+/**
+ * Copies members (unique edges, `a < b`, sorted): `pairs` receives `2 * n_members` node indices
+ * (capacity in indices); with `pairs` NULL only `*n_members` is written.
+ */
+int32_t sg_grid_members(const struct SgGrid *grid,
+                        uint32_t *pairs,
+                        size_t capacity,
+                        size_t *n_members);
+
+/**
+ * Copies per-node boundary flags (`SG_NODE_INTERIOR` 0, `SG_NODE_BOUNDARY` 1, `SG_NODE_CORNER` 2),
+ * count-then-copy.
+ */
+int32_t sg_grid_node_flags(const struct SgGrid *grid,
+                           uint8_t *flags,
+                           size_t capacity,
+                           size_t *n_nodes);
+
+/**
+ * Copies per-node valences (members at each node), count-then-copy.
+ */
+int32_t sg_grid_valences(const struct SgGrid *grid,
+                         uint32_t *valences,
+                         size_t capacity,
+                         size_t *n_nodes);
+
+/**
+ * Fills `*metrics` with the grid's headline metrics.
+ */
+int32_t sg_grid_metrics(const struct SgGrid *grid, struct SgGridMetrics *metrics);
+
+/**
+ * The full report (lattice, smoothing, metrics) as UTF-8 JSON with a terminating NUL,
+ * count-then-copy: `*len` receives the size including the NUL; pass `buf = NULL` to query it.
+ */
+int32_t sg_grid_report_json(const struct SgGrid *grid, char *buf, size_t capacity, size_t *len);
+
+/**
+ * An `SgSurfaceParams` with `struct_size` set and the defaults.
+ */
+struct SgSurfaceParams sg_surface_params_default(void);
+
+/**
+ * Prepares the roof mesh (`xyz`: `3 * n_vertices` doubles, `tri`: `3 * n_tri` indices, normals up)
+ * for grid evaluations and writes a new handle to `*out`. The flat domain is the plan projection of
+ * the roof (valid for height-field roofs); the mesh is validated first.
+ * Errors: `SG_ERR_NULL_POINTER`, `SG_ERR_STRUCT_SIZE`, mesh validation codes, `SG_ERR_INVALID_ARGUMENT`
+ * (model unit not positive), `SG_ERR_NON_FINITE`.
+ */
+int32_t sg_surface_new(const double *xyz,
+                       size_t n_vertices,
+                       const uint32_t *tri,
+                       size_t n_tri,
+                       const struct SgSurfaceParams *params,
+                       struct SgSurface **out_surface);
+
+/**
+ * Releases a surface; `NULL` is a no-op. Grids made from it stay valid.
+ */
+void sg_surface_free(struct SgSurface *surface);
+
+/**
+ * Copies the surface mesh M2 the flattening was made on: `xyz` receives `3 * n_vertices` doubles,
+ * `tri` `3 * n_tri` indices (capacities in elements). With both buffers NULL only the counts are written.
+ */
+int32_t sg_surface_m2(const struct SgSurface *surface,
+                      double *xyz,
+                      size_t xyz_capacity,
+                      uint32_t *tri,
+                      size_t tri_capacity,
+                      size_t *n_vertices,
+                      size_t *n_tri);
+
+/**
+ * Copies the flat coordinates Mp of M2's vertices: `uv` receives `2 * n_vertices` doubles
+ * (capacity in doubles); with `uv` NULL only `*n_vertices` is written.
+ */
+int32_t sg_surface_uv(const struct SgSurface *surface,
+                      double *uv,
+                      size_t capacity,
+                      size_t *n_vertices);
 
 #ifdef __cplusplus
 }  // extern "C"

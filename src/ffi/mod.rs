@@ -12,6 +12,8 @@
 pub mod mesh;
 pub mod status;
 // [ffi modules]
+pub mod grid;
+pub mod surface;
 
 use crate::error::Error;
 use status::*;

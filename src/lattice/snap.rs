@@ -24,9 +24,9 @@ use crate::error::{Error, Result};
 use crate::mesh::{Point, TriMesh};
 
 /// Snapped triangles touching the boundary with an angle below this are dropped and re-snapped.
-pub const REPAIR_ANGLE_DEG: f64 = 12.0;
+pub(crate) const REPAIR_ANGLE_DEG: f64 = 12.0;
 /// Most repair rounds.
-pub const MAX_REPAIR_ROUNDS: usize = 8;
+pub(crate) const MAX_REPAIR_ROUNDS: usize = 8;
 
 /// One boundary loop of a planar grid.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]

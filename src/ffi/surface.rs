@@ -1,0 +1,139 @@
+//! C ABI for prepared surfaces (`SgSurface`): a roof mesh with its flat domain and spatial indices,
+//! built once and shared (immutable, thread-safe) by every grid evaluation.
+
+use super::{arg, check_struct_size, copy_out, ffi_boundary, out, FfiError};
+use crate::metrics::MetricsOptions;
+use crate::surface::{Surface, SurfaceOptions};
+
+/// Opaque handle to a prepared surface. Create with `sg_surface_new`, release with `sg_surface_free`.
+pub struct SgSurface {
+    pub(crate) inner: Surface,
+}
+
+/// Parameters of `sg_surface_new`; fill with `sg_surface_params_default`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct SgSurfaceParams {
+    /// Set to `sizeof(SgSurfaceParams)`.
+    pub struct_size: u32,
+    /// Padding, keep 0.
+    pub reserved: u32,
+    /// Length of one model unit in metres (0.001 for millimetres). Default 1.
+    pub model_unit_m: f64,
+    /// Boundary vertices turning by more than this are outline corners, degrees. Default 30.
+    pub feature_angle_deg: f64,
+    /// Member length-type tolerance of the metrics, metres. Default 0.001.
+    pub length_tolerance_m: f64,
+}
+
+/// An `SgSurfaceParams` with `struct_size` set and the defaults.
+#[no_mangle]
+pub extern "C" fn sg_surface_params_default() -> SgSurfaceParams {
+    let d = SurfaceOptions::default();
+    SgSurfaceParams {
+        struct_size: std::mem::size_of::<SgSurfaceParams>() as u32,
+        reserved: 0,
+        model_unit_m: d.model_unit_m,
+        feature_angle_deg: d.feature_angle_deg,
+        length_tolerance_m: d.metrics.length_tolerance_m,
+    }
+}
+
+/// Prepares the roof mesh (`xyz`: `3 * n_vertices` doubles, `tri`: `3 * n_tri` indices, normals up)
+/// for grid evaluations and writes a new handle to `*out`. The flat domain is the plan projection of
+/// the roof (valid for height-field roofs); the mesh is validated first.
+/// Errors: `SG_ERR_NULL_POINTER`, `SG_ERR_STRUCT_SIZE`, mesh validation codes, `SG_ERR_INVALID_ARGUMENT`
+/// (model unit not positive), `SG_ERR_NON_FINITE`.
+#[no_mangle]
+pub unsafe extern "C" fn sg_surface_new(
+    xyz: *const f64,
+    n_vertices: usize,
+    tri: *const u32,
+    n_tri: usize,
+    params: *const SgSurfaceParams,
+    out_surface: *mut *mut SgSurface,
+) -> i32 {
+    ffi_boundary!({
+        let params = arg(params, "params")?;
+        check_struct_size::<SgSurfaceParams>(params.struct_size, "params")?;
+        let slot = out(out_surface, "out")?;
+        let mesh = super::mesh::mesh_from_c(xyz, n_vertices, tri, n_tri)?;
+        crate::error::ensure_finite("feature_angle_deg", params.feature_angle_deg)?;
+        crate::error::ensure_positive("length_tolerance_m", params.length_tolerance_m)?;
+        let options = SurfaceOptions {
+            model_unit_m: params.model_unit_m,
+            feature_angle_deg: params.feature_angle_deg,
+            metrics: MetricsOptions { length_tolerance_m: params.length_tolerance_m },
+        };
+        let inner = Surface::plan_projection(mesh, &options)?;
+        *slot = Box::into_raw(Box::new(SgSurface { inner }));
+        Ok(())
+    })
+}
+
+/// Releases a surface; `NULL` is a no-op. Grids made from it stay valid.
+#[no_mangle]
+pub unsafe extern "C" fn sg_surface_free(surface: *mut SgSurface) {
+    if !surface.is_null() {
+        drop(Box::from_raw(surface));
+    }
+}
+
+/// Copies the surface mesh M2 the flattening was made on: `xyz` receives `3 * n_vertices` doubles,
+/// `tri` `3 * n_tri` indices (capacities in elements). With both buffers NULL only the counts are written.
+#[no_mangle]
+pub unsafe extern "C" fn sg_surface_m2(
+    surface: *const SgSurface,
+    xyz: *mut f64,
+    xyz_capacity: usize,
+    tri: *mut u32,
+    tri_capacity: usize,
+    n_vertices: *mut usize,
+    n_tri: *mut usize,
+) -> i32 {
+    ffi_boundary!({
+        let s = &arg(surface, "surface")?.inner;
+        let nv = out(n_vertices, "n_vertices")?;
+        let nt = out(n_tri, "n_tri")?;
+        let m2 = s.m2();
+        if !xyz.is_null() || !tri.is_null() {
+            let flat_xyz: Vec<f64> = m2.positions.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
+            let flat_tri: Vec<u32> = m2.triangles.iter().flatten().copied().collect();
+            check_capacity(xyz_capacity, flat_xyz.len(), "xyz")?;
+            check_capacity(tri_capacity, flat_tri.len(), "tri")?;
+            copy_out(&flat_xyz, xyz, xyz_capacity, std::ptr::null_mut(), "xyz")?;
+            copy_out(&flat_tri, tri, tri_capacity, std::ptr::null_mut(), "tri")?;
+        }
+        *nv = m2.n_vertices();
+        *nt = m2.n_faces();
+        Ok(())
+    })
+}
+
+/// Copies the flat coordinates Mp of M2's vertices: `uv` receives `2 * n_vertices` doubles
+/// (capacity in doubles); with `uv` NULL only `*n_vertices` is written.
+#[no_mangle]
+pub unsafe extern "C" fn sg_surface_uv(surface: *const SgSurface, uv: *mut f64, capacity: usize, n_vertices: *mut usize) -> i32 {
+    ffi_boundary!({
+        let s = &arg(surface, "surface")?.inner;
+        let n = out(n_vertices, "n_vertices")?;
+        if !uv.is_null() {
+            let flat: Vec<f64> = s.uv().iter().flatten().copied().collect();
+            copy_out(&flat, uv, capacity, std::ptr::null_mut(), "uv")?;
+        }
+        *n = s.uv().len();
+        Ok(())
+    })
+}
+
+/// Fails with `SG_ERR_BUFFER_TOO_SMALL` unless `capacity >= need` (checked before any copy, so
+/// nothing is written on failure).
+pub(crate) fn check_capacity(capacity: usize, need: usize, name: &str) -> Result<(), FfiError> {
+    if capacity < need {
+        return Err(FfiError::new(
+            super::status::SG_ERR_BUFFER_TOO_SMALL,
+            format!("`{name}` holds {capacity} elements but {need} are needed"),
+        ));
+    }
+    Ok(())
+}
