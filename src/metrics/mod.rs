@@ -267,8 +267,15 @@ fn length_types(lengths: &[f64], tolerance: f64) -> usize {
 
 fn fidelity(grid: &Grid, surface: &SurfaceProjector) -> FidelityStats {
     let mut f = FidelityStats::default();
+    let mut hint = None;
     for p in &grid.positions {
-        f.max_node_distance = f.max_node_distance.max((surface.project(p).point - p).norm());
+        // nodes are numbered row by row: walk from the previous node's face
+        let s = match hint {
+            Some(face) => surface.project_near(p, face),
+            None => surface.project(p),
+        };
+        hint = Some(s.face);
+        f.max_node_distance = f.max_node_distance.max(s.distance_squared.sqrt());
     }
     let mut segments = Vec::new();
     for b in &grid.boundary {

@@ -87,7 +87,8 @@ impl FaceWalker {
     /// Closest point of the mesh to `p`, found from face `hint`: first a barycentric walk (step
     /// across the edge facing the most negative barycentric coordinate of `p` projected onto the
     /// face's plane, until all are non-negative), then ring searches while they improve; a global
-    /// search when the result is not strictly inside a face (near holes, edges and boundaries).
+    /// search when the result is neither strictly inside a face nor on the mesh (`p` off the mesh
+    /// near holes, edges and boundaries, where a walk can stop at a local minimum).
     pub fn project_near(&self, p: &Point, hint: u32) -> SurfacePoint {
         let mesh = self.bvh.mesh();
         let closest = |f: u32| {
@@ -114,8 +115,13 @@ impl FaceWalker {
             }
             face = next;
         }
+        let on_mesh = |s: &SurfacePoint| {
+            let [a, b, c] = mesh.corners(s.face as usize);
+            let scale = (b - a).norm_squared().max((c - b).norm_squared()).max((a - c).norm_squared());
+            s.bary.iter().all(|&w| w > 1e-9) || s.distance_squared <= 1e-24 * scale
+        };
         let mut best = closest(face);
-        if best.bary.iter().all(|&w| w > 1e-9) {
+        if on_mesh(&best) {
             return best;
         }
         for _ in 0..MAX_WALK_STEPS {
@@ -132,7 +138,7 @@ impl FaceWalker {
             }
         }
         // A walk that ends on a face edge may have stopped at a hole or a fold: confirm globally.
-        if best.bary.iter().all(|&w| w > 1e-9) {
+        if on_mesh(&best) {
             best
         } else {
             self.project(p)
