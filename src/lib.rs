@@ -15,10 +15,10 @@ pub mod mesh;
 pub mod surfaces;
 // further pipeline stages (one module each) are declared below, in pipeline order
 // [stage modules]
-pub mod lattice;
-pub mod smooth;
 pub mod grid;
+pub mod lattice;
 pub mod metrics;
+pub mod smooth;
 pub mod surface;
 
 pub use error::{Error, Result};

@@ -35,7 +35,11 @@ pub struct SurfaceOptions {
 
 impl Default for SurfaceOptions {
     fn default() -> Self {
-        SurfaceOptions { model_unit_m: 1.0, feature_angle_deg: DEFAULT_FEATURE_ANGLE_DEG, metrics: MetricsOptions::default() }
+        SurfaceOptions {
+            model_unit_m: 1.0,
+            feature_angle_deg: DEFAULT_FEATURE_ANGLE_DEG,
+            metrics: MetricsOptions::default(),
+        }
     }
 }
 
@@ -81,11 +85,8 @@ impl Surface {
         let flags = topo.boundary_loops.iter().map(|l| l.iter().map(|&v| curves.is_corner(v)).collect()).collect();
         let domain = PlanarDomain::new(uv.clone(), m2.triangles.clone(), topo.boundary_loops.clone(), flags)?;
         let projector = SurfaceProjector::new(&m1, options.feature_angle_deg)?;
-        let m1_loop_of = domain
-            .loop_vertices
-            .iter()
-            .map(|l| projector.nearest_loop(&m2.positions[l[0] as usize]))
-            .collect();
+        let m1_loop_of =
+            domain.loop_vertices.iter().map(|l| projector.nearest_loop(&m2.positions[l[0] as usize])).collect();
         Ok(Surface { m2, uv, domain, projector, m1_loop_of, options: *options })
     }
 
@@ -137,7 +138,10 @@ impl Surface {
             return None;
         }
         let t = self.m2.triangles[hit.face as usize];
-        let q = t.iter().zip(hit.bary).fold(nalgebra::Vector3::zeros(), |acc, (&v, w)| acc + self.m2.positions[v as usize].coords * w);
+        let q = t
+            .iter()
+            .zip(hit.bary)
+            .fold(nalgebra::Vector3::zeros(), |acc, (&v, w)| acc + self.m2.positions[v as usize].coords * w);
         Some((Point::from(q), hit.face))
     }
 
@@ -160,14 +164,16 @@ impl Surface {
         let mut mapped = smooth::map_back(&planar, to_surface, &self.m1_loop_of, &self.projector)?;
         for q in &params.fixed_points {
             let q = Point::new(q[0], q[1], q[2]);
-            let nearest = (0..mapped.positions.len())
-                .min_by(|&a, &b| (mapped.positions[a] - q).norm_squared().total_cmp(&(mapped.positions[b] - q).norm_squared()));
+            let nearest = (0..mapped.positions.len()).min_by(|&a, &b| {
+                (mapped.positions[a] - q).norm_squared().total_cmp(&(mapped.positions[b] - q).norm_squared())
+            });
             if let Some(v) = nearest {
                 mapped.held[v] = true;
             }
         }
         let smooth_report = smooth::smooth(&mut mapped, &self.projector, &params.smoothing)?;
-        let boundary = mapped.loops.iter().map(|l| GridBoundary { nodes: l.nodes.clone(), corners: l.corners.clone() }).collect();
+        let boundary =
+            mapped.loops.iter().map(|l| GridBoundary { nodes: l.nodes.clone(), corners: l.corners.clone() }).collect();
         let grid = Grid::new(mapped.positions, mapped.triangles, boundary, self.options.model_unit_m, params.clone());
         let metrics = GridMetrics::compute(&grid, Some(&self.projector), &self.options.metrics);
         Ok((grid, GridReport { lattice: lattice_report, smooth: smooth_report, metrics }))

@@ -15,8 +15,11 @@ fn surface(name: &str) -> &'static Surface {
             .iter()
             .map(|n| {
                 let s = surfaces::builtin_cached(n).unwrap();
-                Surface::plan_projection(s.mesh.clone(), &SurfaceOptions { model_unit_m: s.model_unit_m, ..Default::default() })
-                    .unwrap()
+                Surface::plan_projection(
+                    s.mesh.clone(),
+                    &SurfaceOptions { model_unit_m: s.model_unit_m, ..Default::default() },
+                )
+                .unwrap()
             })
             .collect()
     });
@@ -54,7 +57,9 @@ fn check(surface: &Surface, grid: &Grid, report: &GridReport) -> Result<(), Stri
     let m1 = p.mesh();
     for &c in &p.curves.corners {
         let q = m1.positions[c as usize];
-        let nearest = (0..grid.n_nodes()).min_by(|&a, &b| (grid.positions[a] - q).norm().total_cmp(&(grid.positions[b] - q).norm())).unwrap();
+        let nearest = (0..grid.n_nodes())
+            .min_by(|&a, &b| (grid.positions[a] - q).norm().total_cmp(&(grid.positions[b] - q).norm()))
+            .unwrap();
         if (grid.positions[nearest] - q).norm() > 1e-9 * l || grid.node_flags[nearest] != NODE_CORNER {
             return Err(format!("outline corner {c} is not a grid corner node"));
         }
@@ -141,7 +146,11 @@ fn case_study_at_1900_mm_is_regular_and_smooth() {
     assert!((m.members.mean - 1900.0).abs() < 0.1 * 1900.0, "mean {}", m.members.mean);
     assert!(m.members.cov < 0.12, "CoV {}", m.members.cov);
     assert!(m.triangles.shape_mean > 0.9, "mean shape {}", m.triangles.shape_mean);
-    assert_eq!(m.nodes.valence_histogram.get(&6).copied().unwrap_or(0), m.nodes.interior + g.node_flags.iter().zip(&g.valence).filter(|(f, v)| **f != NODE_INTERIOR && **v == 6).count());
+    assert_eq!(
+        m.nodes.valence_histogram.get(&6).copied().unwrap_or(0),
+        m.nodes.interior
+            + g.node_flags.iter().zip(&g.valence).filter(|(f, v)| **f != NODE_INTERIOR && **v == 6).count()
+    );
     // length types at 1 mm are counted in model units (mm): tolerance 1.0
     assert!((m.types.length_tolerance - 1.0).abs() < 1e-12);
     assert!(m.types.member_length_types > 1 && m.types.member_length_types <= m.members.count);
@@ -216,7 +225,10 @@ fn bad_input_gives_clear_errors() {
     let e = s.grid(&GridParams { nx: 3, ny: 3, ..GridParams::with_length(1.8) }).unwrap_err();
     match &e {
         Error::LatticeTooSmall { nx_needed, ny_needed, .. } => {
-            assert!(e.to_string().contains(&format!("nx >= {nx_needed}")) && e.to_string().contains(&format!("ny >= {ny_needed}")));
+            assert!(
+                e.to_string().contains(&format!("nx >= {nx_needed}"))
+                    && e.to_string().contains(&format!("ny >= {ny_needed}"))
+            );
             let ok = s.grid(&GridParams { nx: *nx_needed, ny: *ny_needed, ..GridParams::with_length(1.8) });
             assert!(ok.is_ok(), "the named counts must cover: {:?}", ok.err());
             let short = s.grid(&GridParams { nx: *nx_needed - 1, ny: *ny_needed, ..GridParams::with_length(1.8) });
@@ -244,11 +256,24 @@ fn fixed_points_hold_their_nodes() {
     let free = s.grid(&GridParams::with_length(1.8)).unwrap().0;
     let fixed = s.grid(&GridParams { fixed_points: vec![q], ..GridParams::with_length(1.8) }).unwrap().0;
     let qp = shellgrid::mesh::Point::new(q[0], q[1], q[2]);
-    let near = |g: &Grid| (0..g.n_nodes()).min_by(|&a, &b| (g.positions[a] - qp).norm().total_cmp(&(g.positions[b] - qp).norm())).unwrap();
+    let near = |g: &Grid| {
+        (0..g.n_nodes()).min_by(|&a, &b| (g.positions[a] - qp).norm().total_cmp(&(g.positions[b] - qp).norm())).unwrap()
+    };
     let v = near(&fixed);
     assert_eq!(v, near(&free));
     // the held node stays where R1 put it, the free one moved
-    let r1 = s.grid(&GridParams { smoothing: shellgrid::smooth::SmoothOptions { boundary_iterations: 0, interior_iterations: 0, polish_angle_deg: 0.0, ..Default::default() }, ..GridParams::with_length(1.8) }).unwrap().0;
+    let r1 = s
+        .grid(&GridParams {
+            smoothing: shellgrid::smooth::SmoothOptions {
+                boundary_iterations: 0,
+                interior_iterations: 0,
+                polish_angle_deg: 0.0,
+                ..Default::default()
+            },
+            ..GridParams::with_length(1.8)
+        })
+        .unwrap()
+        .0;
     assert_eq!(fixed.positions[v], r1.positions[v]);
     assert_ne!(free.positions[v], r1.positions[v]);
 }

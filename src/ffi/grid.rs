@@ -149,13 +149,17 @@ pub extern "C" fn sg_grid_metrics_default() -> SgGridMetrics {
 /// `SG_ERR_GRID_TOPOLOGY`, `SG_ERR_INVALID_ARGUMENT`, `SG_ERR_TOO_LARGE`, `SG_ERR_NULL_POINTER`,
 /// `SG_ERR_STRUCT_SIZE`.
 #[no_mangle]
-pub unsafe extern "C" fn sg_grid_new(surface: *const SgSurface, params: *const SgGridParams, out_grid: *mut *mut SgGrid) -> i32 {
+pub unsafe extern "C" fn sg_grid_new(
+    surface: *const SgSurface,
+    params: *const SgGridParams,
+    out_grid: *mut *mut SgGrid,
+) -> i32 {
     ffi_boundary!({
         let s = &arg(surface, "surface")?.inner;
         let p = arg(params, "params")?;
         check_struct_size::<SgGridParams>(p.struct_size, "params")?;
         let slot = out(out_grid, "out")?;
-        let fixed = slice(p.fixed_points, p.n_fixed_points.checked_mul(3).unwrap_or(usize::MAX), "fixed_points")?;
+        let fixed = slice(p.fixed_points, p.n_fixed_points.saturating_mul(3), "fixed_points")?;
         let params = GridParams {
             length: p.length,
             angle_deg: p.angle_deg,
@@ -190,7 +194,12 @@ pub unsafe extern "C" fn sg_grid_free(grid: *mut SgGrid) {
 /// Copies node positions: `xyz` receives `3 * n_nodes` doubles (capacity in doubles); with `xyz`
 /// NULL only `*n_nodes` is written.
 #[no_mangle]
-pub unsafe extern "C" fn sg_grid_nodes(grid: *const SgGrid, xyz: *mut f64, capacity: usize, n_nodes: *mut usize) -> i32 {
+pub unsafe extern "C" fn sg_grid_nodes(
+    grid: *const SgGrid,
+    xyz: *mut f64,
+    capacity: usize,
+    n_nodes: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let g = &arg(grid, "grid")?.grid;
         let n = out(n_nodes, "n_nodes")?;
@@ -206,7 +215,12 @@ pub unsafe extern "C" fn sg_grid_nodes(grid: *const SgGrid, xyz: *mut f64, capac
 /// Copies triangles: `tri` receives `3 * n_tri` node indices (capacity in indices); with `tri` NULL
 /// only `*n_tri` is written.
 #[no_mangle]
-pub unsafe extern "C" fn sg_grid_triangles(grid: *const SgGrid, tri: *mut u32, capacity: usize, n_tri: *mut usize) -> i32 {
+pub unsafe extern "C" fn sg_grid_triangles(
+    grid: *const SgGrid,
+    tri: *mut u32,
+    capacity: usize,
+    n_tri: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let g = &arg(grid, "grid")?.grid;
         let n = out(n_tri, "n_tri")?;
@@ -222,7 +236,12 @@ pub unsafe extern "C" fn sg_grid_triangles(grid: *const SgGrid, tri: *mut u32, c
 /// Copies members (unique edges, `a < b`, sorted): `pairs` receives `2 * n_members` node indices
 /// (capacity in indices); with `pairs` NULL only `*n_members` is written.
 #[no_mangle]
-pub unsafe extern "C" fn sg_grid_members(grid: *const SgGrid, pairs: *mut u32, capacity: usize, n_members: *mut usize) -> i32 {
+pub unsafe extern "C" fn sg_grid_members(
+    grid: *const SgGrid,
+    pairs: *mut u32,
+    capacity: usize,
+    n_members: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let g = &arg(grid, "grid")?.grid;
         let n = out(n_members, "n_members")?;
@@ -238,7 +257,12 @@ pub unsafe extern "C" fn sg_grid_members(grid: *const SgGrid, pairs: *mut u32, c
 /// Copies per-node boundary flags (`SG_NODE_INTERIOR` 0, `SG_NODE_BOUNDARY` 1, `SG_NODE_CORNER` 2),
 /// count-then-copy.
 #[no_mangle]
-pub unsafe extern "C" fn sg_grid_node_flags(grid: *const SgGrid, flags: *mut u8, capacity: usize, n_nodes: *mut usize) -> i32 {
+pub unsafe extern "C" fn sg_grid_node_flags(
+    grid: *const SgGrid,
+    flags: *mut u8,
+    capacity: usize,
+    n_nodes: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let g = &arg(grid, "grid")?.grid;
         let n = out(n_nodes, "n_nodes")?;
@@ -252,7 +276,12 @@ pub unsafe extern "C" fn sg_grid_node_flags(grid: *const SgGrid, flags: *mut u8,
 
 /// Copies per-node valences (members at each node), count-then-copy.
 #[no_mangle]
-pub unsafe extern "C" fn sg_grid_valences(grid: *const SgGrid, valences: *mut u32, capacity: usize, n_nodes: *mut usize) -> i32 {
+pub unsafe extern "C" fn sg_grid_valences(
+    grid: *const SgGrid,
+    valences: *mut u32,
+    capacity: usize,
+    n_nodes: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let g = &arg(grid, "grid")?.grid;
         let n = out(n_nodes, "n_nodes")?;
@@ -304,7 +333,12 @@ pub unsafe extern "C" fn sg_grid_metrics(grid: *const SgGrid, metrics: *mut SgGr
 /// The full report (lattice, smoothing, metrics) as UTF-8 JSON with a terminating NUL,
 /// count-then-copy: `*len` receives the size including the NUL; pass `buf = NULL` to query it.
 #[no_mangle]
-pub unsafe extern "C" fn sg_grid_report_json(grid: *const SgGrid, buf: *mut c_char, capacity: usize, len: *mut usize) -> i32 {
+pub unsafe extern "C" fn sg_grid_report_json(
+    grid: *const SgGrid,
+    buf: *mut c_char,
+    capacity: usize,
+    len: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let r = &arg(grid, "grid")?.report;
         let json = serde_json::to_string(r).expect("a report serialises");

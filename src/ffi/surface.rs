@@ -113,7 +113,12 @@ pub unsafe extern "C" fn sg_surface_m2(
 /// Copies the flat coordinates Mp of M2's vertices: `uv` receives `2 * n_vertices` doubles
 /// (capacity in doubles); with `uv` NULL only `*n_vertices` is written.
 #[no_mangle]
-pub unsafe extern "C" fn sg_surface_uv(surface: *const SgSurface, uv: *mut f64, capacity: usize, n_vertices: *mut usize) -> i32 {
+pub unsafe extern "C" fn sg_surface_uv(
+    surface: *const SgSurface,
+    uv: *mut f64,
+    capacity: usize,
+    n_vertices: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let s = &arg(surface, "surface")?.inner;
         let n = out(n_vertices, "n_vertices")?;

@@ -128,7 +128,13 @@ fn serialize_points<S: serde::Serializer>(points: &[Point], s: S) -> std::result
 impl Grid {
     /// Assembles a grid from positions, triangles and boundary loops; derives members, flags and
     /// valences.
-    pub fn new(positions: Vec<Point>, triangles: Vec<[u32; 3]>, boundary: Vec<GridBoundary>, model_unit_m: f64, params: GridParams) -> Self {
+    pub fn new(
+        positions: Vec<Point>,
+        triangles: Vec<[u32; 3]>,
+        boundary: Vec<GridBoundary>,
+        model_unit_m: f64,
+        params: GridParams,
+    ) -> Self {
         let mut members: Vec<[u32; 2]> = triangles
             .iter()
             .flat_map(|t| (0..3).map(move |i| [t[i].min(t[(i + 1) % 3]), t[i].max(t[(i + 1) % 3])]))

@@ -57,21 +57,37 @@ pub fn svg_string(grid: &Grid, view: View, title: &str) -> String {
     let mean = lengths.iter().sum::<f64>() / lengths.len().max(1) as f64;
     let dev_max = lengths.iter().map(|l| ((l - mean) / mean).abs()).fold(0.0f64, f64::max).max(1e-9);
     let mut s = String::new();
-    let _ = writeln!(s, r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH:.0}" height="{height:.0}" viewBox="0 0 {WIDTH:.0} {height:.0}" font-family="sans-serif" font-size="12">"#);
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH:.0}" height="{height:.0}" viewBox="0 0 {WIDTH:.0} {height:.0}" font-family="sans-serif" font-size="12">"#
+    );
     let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
     let _ = writeln!(s, r#"<g stroke-width="1.4" stroke-linecap="round">"#);
     for (m, &[a, b]) in grid.members.iter().enumerate() {
         let (p, q) = (xy(pts[a as usize]), xy(pts[b as usize]));
         let d = (lengths[m] - mean) / mean / dev_max;
-        let _ = writeln!(s, r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{}"/>"#, p[0], p[1], q[0], q[1], colour(d));
+        let _ = writeln!(
+            s,
+            r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{}"/>"#,
+            p[0],
+            p[1],
+            q[0],
+            q[1],
+            colour(d)
+        );
     }
     let _ = writeln!(s, "</g>");
-    for v in 0..grid.n_nodes() {
-        let p = xy(pts[v]);
+    for (v, &pt) in pts.iter().enumerate() {
+        let p = xy(pt);
         if grid.node_flags[v] == NODE_INTERIOR && grid.valence[v] != 6 {
-            let _ = writeln!(s, r#"<circle cx="{:.2}" cy="{:.2}" r="5" fill="none" stroke="magenta" stroke-width="2"/>"#, p[0], p[1]);
+            let _ = writeln!(
+                s,
+                r#"<circle cx="{:.2}" cy="{:.2}" r="5" fill="none" stroke="magenta" stroke-width="2"/>"#,
+                p[0], p[1]
+            );
         } else if grid.node_flags[v] == NODE_CORNER {
-            let _ = writeln!(s, r#"<rect x="{:.2}" y="{:.2}" width="7" height="7" fill="black"/>"#, p[0] - 3.5, p[1] - 3.5);
+            let _ =
+                writeln!(s, r#"<rect x="{:.2}" y="{:.2}" width="7" height="7" fill="black"/>"#, p[0] - 3.5, p[1] - 3.5);
         }
     }
     let y0 = height - LEGEND + 15.0;
@@ -79,17 +95,55 @@ pub fn svg_string(grid: &Grid, view: View, title: &str) -> String {
         View::Plan => "plan",
         View::Axonometric => "axonometric",
     };
-    let _ = writeln!(s, r#"<text x="{MARGIN}" y="{y0:.1}">{} ({view_name}): {} nodes, {} members, mean length {:.4}</text>"#, escape(title), grid.n_nodes(), grid.members.len(), mean);
+    let _ = writeln!(
+        s,
+        r#"<text x="{MARGIN}" y="{y0:.1}">{} ({view_name}): {} nodes, {} members, mean length {:.4}</text>"#,
+        escape(title),
+        grid.n_nodes(),
+        grid.members.len(),
+        mean
+    );
     let bar_w = 240.0;
     for i in 0..24 {
         let d = -1.0 + 2.0 * (i as f64 + 0.5) / 24.0;
-        let _ = writeln!(s, r#"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="12" fill="{}"/>"#, MARGIN + i as f64 * bar_w / 24.0, y0 + 10.0, bar_w / 24.0 + 0.5, colour(d));
+        let _ = writeln!(
+            s,
+            r#"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="12" fill="{}"/>"#,
+            MARGIN + i as f64 * bar_w / 24.0,
+            y0 + 10.0,
+            bar_w / 24.0 + 0.5,
+            colour(d)
+        );
     }
-    let _ = writeln!(s, r#"<text x="{MARGIN}" y="{:.1}">-{:.1}%</text><text x="{:.1}" y="{:.1}" text-anchor="middle">mean</text><text x="{:.1}" y="{:.1}" text-anchor="end">+{:.1}%</text>"#, y0 + 38.0, dev_max * 100.0, MARGIN + bar_w / 2.0, y0 + 38.0, MARGIN + bar_w, y0 + 38.0, dev_max * 100.0);
+    let _ = writeln!(
+        s,
+        r#"<text x="{MARGIN}" y="{:.1}">-{:.1}%</text><text x="{:.1}" y="{:.1}" text-anchor="middle">mean</text><text x="{:.1}" y="{:.1}" text-anchor="end">+{:.1}%</text>"#,
+        y0 + 38.0,
+        dev_max * 100.0,
+        MARGIN + bar_w / 2.0,
+        y0 + 38.0,
+        MARGIN + bar_w,
+        y0 + 38.0,
+        dev_max * 100.0
+    );
     let lx = MARGIN + bar_w + 40.0;
     let _ = writeln!(s, r#"<text x="{lx:.1}" y="{:.1}">member length deviation from the mean</text>"#, y0 + 21.0);
-    let _ = writeln!(s, r#"<circle cx="{:.1}" cy="{:.1}" r="5" fill="none" stroke="magenta" stroke-width="2"/><text x="{:.1}" y="{:.1}">irregular interior node</text>"#, lx + 5.0, y0 + 34.0, lx + 15.0, y0 + 38.0);
-    let _ = writeln!(s, r#"<rect x="{:.1}" y="{:.1}" width="7" height="7" fill="black"/><text x="{:.1}" y="{:.1}">outline corner node</text>"#, lx + 160.0, y0 + 30.5, lx + 172.0, y0 + 38.0);
+    let _ = writeln!(
+        s,
+        r#"<circle cx="{:.1}" cy="{:.1}" r="5" fill="none" stroke="magenta" stroke-width="2"/><text x="{:.1}" y="{:.1}">irregular interior node</text>"#,
+        lx + 5.0,
+        y0 + 34.0,
+        lx + 15.0,
+        y0 + 38.0
+    );
+    let _ = writeln!(
+        s,
+        r#"<rect x="{:.1}" y="{:.1}" width="7" height="7" fill="black"/><text x="{:.1}" y="{:.1}">outline corner node</text>"#,
+        lx + 160.0,
+        y0 + 30.5,
+        lx + 172.0,
+        y0 + 38.0
+    );
     let _ = writeln!(s, "</svg>");
     s
 }

@@ -8,9 +8,19 @@ use std::path::Path;
 /// The grid as OBJ text: `v` lines, `f` lines (1-based), and with `members` one `l` line per member.
 pub fn obj_string(grid: &Grid, members: bool) -> String {
     let mut s = String::with_capacity(grid.n_nodes() * 40 + grid.triangles.len() * 20);
-    let _ = writeln!(s, "# shellgrid grid: {} nodes, {} triangles, {} members", grid.n_nodes(), grid.triangles.len(), grid.members.len());
+    let _ = writeln!(
+        s,
+        "# shellgrid grid: {} nodes, {} triangles, {} members",
+        grid.n_nodes(),
+        grid.triangles.len(),
+        grid.members.len()
+    );
     let p = &grid.params;
-    let _ = writeln!(s, "# l = {} angle = {} deg dx = {} dy = {} model_unit_m = {}", p.length, p.angle_deg, p.dx, p.dy, grid.model_unit_m);
+    let _ = writeln!(
+        s,
+        "# l = {} angle = {} deg dx = {} dy = {} model_unit_m = {}",
+        p.length, p.angle_deg, p.dx, p.dy, grid.model_unit_m
+    );
     for v in &grid.positions {
         let _ = writeln!(s, "v {} {} {}", v.x, v.y, v.z);
     }

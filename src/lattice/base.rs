@@ -81,7 +81,9 @@ impl LatticeFrame {
     /// counts that would), [`Error::TooLarge`] when `l` is so small that the lattice would exceed
     /// four million triangles.
     pub fn new(params: &LatticeParams, domain: &PlanarDomain) -> Result<Self> {
-        for (name, v) in [("length", params.length), ("angle_deg", params.angle_deg), ("dx", params.dx), ("dy", params.dy)] {
+        for (name, v) in
+            [("length", params.length), ("angle_deg", params.angle_deg), ("dx", params.dx), ("dy", params.dy)]
+        {
             crate::error::ensure_finite(name, v)?;
         }
         let l = params.length;

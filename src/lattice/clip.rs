@@ -111,7 +111,8 @@ pub(crate) fn centroid_rule(frame: &LatticeFrame, domain: &PlanarDomain) -> Kept
     let amax = (umax / l - bmin as f64 / 2.0).ceil() as i32 + 1;
     let (w, hh) = (amax - amin, bmax - bmin);
     let mut set = KeptSet { amin, bmin, w, h: hh, kept: vec![false; (w * hh) as usize * 2] };
-    let frame_loops: Vec<Vec<Uv>> = domain.loops.iter().map(|lp| lp.iter().map(|p| frame.to_frame(*p)).collect()).collect();
+    let frame_loops: Vec<Vec<Uv>> =
+        domain.loops.iter().map(|lp| lp.iter().map(|p| frame.to_frame(*p)).collect()).collect();
     let mut crossings = Vec::new();
     for b in bmin..bmax {
         for kind in [UP, DOWN] {
@@ -243,9 +244,9 @@ fn keep_largest_component(set: &mut KeptSet, counts: &mut ClipCounts) -> bool {
         return false;
     }
     let best = (0..sizes.len()).max_by(|&x, &y| sizes[x].cmp(&sizes[y]).then(y.cmp(&x))).unwrap_or(0) as u32;
-    for t in 0..n {
-        if set.kept[t] && label[t] != best {
-            set.kept[t] = false;
+    for (kept, &l) in set.kept.iter_mut().zip(&label) {
+        if *kept && l != best {
+            *kept = false;
             counts.component_triangles_dropped += 1;
         }
     }
@@ -276,7 +277,8 @@ mod tests {
             let (a, b, k) = set.key(t);
             for nb in set.neighbours(t).into_iter().flatten() {
                 let (a2, b2, k2) = set.key(nb);
-                let shared = KeptSet::corners(a, b, k).iter().filter(|c| KeptSet::corners(a2, b2, k2).contains(c)).count();
+                let shared =
+                    KeptSet::corners(a, b, k).iter().filter(|c| KeptSet::corners(a2, b2, k2).contains(c)).count();
                 assert_eq!(shared, 2);
             }
         }

@@ -55,7 +55,12 @@ impl PlanarDomain {
     /// # Errors
     /// [`Error::EmptyMesh`] without triangles or loops, [`Error::NonFiniteVertex`] for a NaN point,
     /// [`Error::InvalidArgument`] when `corners` does not match `loops` or a loop has < 3 vertices.
-    pub fn new(points: Vec<Uv>, triangles: Vec<[u32; 3]>, loops: Vec<Vec<u32>>, corners: Vec<Vec<bool>>) -> Result<Self> {
+    pub fn new(
+        points: Vec<Uv>,
+        triangles: Vec<[u32; 3]>,
+        loops: Vec<Vec<u32>>,
+        corners: Vec<Vec<bool>>,
+    ) -> Result<Self> {
         if triangles.is_empty() || loops.is_empty() {
             return Err(Error::EmptyMesh { vertices: points.len(), faces: triangles.len() });
         }
@@ -67,14 +72,21 @@ impl PlanarDomain {
         }
         let n = points.len() as u32;
         if let Some(t) = triangles.iter().position(|t| t.iter().any(|&v| v >= n)) {
-            return Err(Error::IndexOutOfRange { face: t, vertex: triangles[t].iter().max().copied().unwrap_or(0) as u64, n_vertices: points.len() });
+            return Err(Error::IndexOutOfRange {
+                face: t,
+                vertex: triangles[t].iter().max().copied().unwrap_or(0) as u64,
+                n_vertices: points.len(),
+            });
         }
         if loops.iter().any(|l| l.len() < 3 || l.iter().any(|&v| v >= n)) {
             return Err(Error::invalid("loops", "every boundary loop needs at least 3 valid vertex indices"));
         }
         let mut loop_vertices = loops;
         let mut corners = corners;
-        let areas: Vec<f64> = loop_vertices.iter().map(|l| signed_area(&l.iter().map(|&v| points[v as usize]).collect::<Vec<_>>())).collect();
+        let areas: Vec<f64> = loop_vertices
+            .iter()
+            .map(|l| signed_area(&l.iter().map(|&v| points[v as usize]).collect::<Vec<_>>()))
+            .collect();
         let outer = (0..areas.len()).max_by(|&a, &b| areas[a].abs().total_cmp(&areas[b].abs())).unwrap_or(0);
         for k in 0..loop_vertices.len() {
             let want_ccw = k == outer;
@@ -83,7 +95,8 @@ impl PlanarDomain {
                 corners[k].reverse();
             }
         }
-        let loops: Vec<Vec<Uv>> = loop_vertices.iter().map(|l| l.iter().map(|&v| points[v as usize]).collect()).collect();
+        let loops: Vec<Vec<Uv>> =
+            loop_vertices.iter().map(|l| l.iter().map(|&v| points[v as usize]).collect()).collect();
         let arc: Vec<Vec<f64>> = loops
             .iter()
             .map(|l| {
@@ -122,7 +135,20 @@ impl PlanarDomain {
             return Err(Error::EmptyMesh { vertices: points.len(), faces: 0 });
         }
         let centroid = [cx / area, cy / area];
-        Ok(PlanarDomain { loops, corners, outer, points, triangles, loop_vertices, arc, segments, segment_first, faces, area, centroid })
+        Ok(PlanarDomain {
+            loops,
+            corners,
+            outer,
+            points,
+            triangles,
+            loop_vertices,
+            arc,
+            segments,
+            segment_first,
+            faces,
+            area,
+            centroid,
+        })
     }
 
     /// A domain from a flat mesh (z ignored) whose boundary corners are the vertices in `corners`.
@@ -133,7 +159,8 @@ impl PlanarDomain {
         let topo = flat.topology()?;
         let mut sorted = corners.to_vec();
         sorted.sort_unstable();
-        let flags = topo.boundary_loops.iter().map(|l| l.iter().map(|v| sorted.binary_search(v).is_ok()).collect()).collect();
+        let flags =
+            topo.boundary_loops.iter().map(|l| l.iter().map(|v| sorted.binary_search(v).is_ok()).collect()).collect();
         let points = flat.positions.iter().map(|p| [p.x, p.y]).collect();
         PlanarDomain::new(points, flat.triangles.clone(), topo.boundary_loops.clone(), flags)
     }
@@ -234,7 +261,10 @@ impl PlanarDomain {
 
     /// Corners of loop `k` as `(arc-length parameter, interior angle in degrees)`, increasing.
     pub fn corner_list(&self, k: usize) -> Vec<(f64, f64)> {
-        (0..self.loops[k].len()).filter(|&i| self.corners[k][i]).map(|i| (self.arc[k][i], self.interior_angle_deg(k, i))).collect()
+        (0..self.loops[k].len())
+            .filter(|&i| self.corners[k][i])
+            .map(|i| (self.arc[k][i], self.interior_angle_deg(k, i)))
+            .collect()
     }
 }
 
@@ -263,7 +293,13 @@ mod tests {
     /// Unit square split in two, given clockwise to check re-orientation.
     fn square() -> PlanarDomain {
         let points = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
-        PlanarDomain::new(points, vec![[0, 1, 2], [0, 2, 3]], vec![vec![0, 3, 2, 1]], vec![vec![true, false, true, false]]).unwrap()
+        PlanarDomain::new(
+            points,
+            vec![[0, 1, 2], [0, 2, 3]],
+            vec![vec![0, 3, 2, 1]],
+            vec![vec![true, false, true, false]],
+        )
+        .unwrap()
     }
 
     #[test]

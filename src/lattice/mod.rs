@@ -70,7 +70,8 @@ pub fn build(domain: &PlanarDomain, params: &LatticeParams) -> Result<(PlanarGri
         if !set.kept.iter().any(|k| *k) {
             return Err(no_face());
         }
-        let mut counts = SnapCounts { repair_dropped: snap_counts.repair_dropped, repair_rounds: round, ..Default::default() };
+        let mut counts =
+            SnapCounts { repair_dropped: snap_counts.repair_dropped, repair_rounds: round, ..Default::default() };
         let (grid, bad) = snap::snap(&set, domain, |a, b| frame.node(a, b), frame.length, &mut counts)?;
         snap_counts = counts;
         if bad.is_empty() || round == snap::MAX_REPAIR_ROUNDS {

@@ -83,8 +83,14 @@ pub(crate) fn snap(
     counts: &mut SnapCounts,
 ) -> Result<(PlanarGrid, Vec<usize>)> {
     let kept: Vec<usize> = (0..set.kept.len()).filter(|&t| set.kept[t]).collect();
-    let mut keys: Vec<(i32, i32)> =
-        kept.iter().flat_map(|&t| { let (a, b, k) = set.key(t); KeptSet::corners(a, b, k) }).map(|(a, b)| (b, a)).collect();
+    let mut keys: Vec<(i32, i32)> = kept
+        .iter()
+        .flat_map(|&t| {
+            let (a, b, k) = set.key(t);
+            KeptSet::corners(a, b, k)
+        })
+        .map(|(a, b)| (b, a))
+        .collect();
     keys.sort_unstable();
     keys.dedup();
     let id = |a: i32, b: i32| keys.binary_search(&(b, a)).expect("node of a kept triangle") as u32;
@@ -98,7 +104,9 @@ pub(crate) fn snap(
     let lattice: Vec<[i32; 2]> = keys.iter().map(|&(b, a)| [a, b]).collect();
     let mut uv: Vec<Uv> = lattice.iter().map(|&[a, b]| node_at(a, b)).collect();
     let flat = TriMesh::new(uv.iter().map(|p| Point::new(p[0], p[1], 0.0)).collect(), triangles.clone());
-    let topo = flat.topology().map_err(|e| Error::GridTopology { reason: format!("the clipped lattice is not a manifold ({e})") })?;
+    let topo = flat
+        .topology()
+        .map_err(|e| Error::GridTopology { reason: format!("the clipped lattice is not a manifold ({e})") })?;
     let mut fan_size = vec![0u32; uv.len()];
     for t in &triangles {
         for &v in t {
@@ -194,12 +202,18 @@ fn snap_loop(
         .map(|j| {
             let (s0, s1) = (pins[j].1, pins[(j + 1) % pins.len()].1);
             let d = (s1 - s0).rem_euclid(period);
-            if pins.len() == 1 { period } else { d }
+            if pins.len() == 1 {
+                period
+            } else {
+                d
+            }
         })
         .sum();
     if pins.len() > 1 && (winding - period).abs() > 1e-9 * period.max(1.0) {
         return Err(Error::GridTopology {
-            reason: format!("the corners of surface loop {k} cannot be matched to grid nodes in order; use a shorter grid length"),
+            reason: format!(
+                "the corners of surface loop {k} cannot be matched to grid nodes in order; use a shorter grid length"
+            ),
         });
     }
     let mut params = vec![0.0; m];
@@ -212,7 +226,13 @@ fn snap_loop(
         let mut t: Vec<f64> = (1..=count)
             .map(|j| {
                 let x = (proj[(ip + j) % m] - sp).rem_euclid(period);
-                if x <= span { x } else if x - span < 0.5 * (period - span) { span } else { 0.0 }
+                if x <= span {
+                    x
+                } else if x - span < 0.5 * (period - span) {
+                    span
+                } else {
+                    0.0
+                }
             })
             .collect();
         spread_monotone(&mut t, span);

@@ -159,7 +159,12 @@ fn member_stats(lengths: &[f64]) -> MemberStats {
 }
 
 fn triangle_stats(grid: &Grid) -> TriangleStats {
-    let mut s = TriangleStats { count: grid.triangles.len(), shape_min: f64::INFINITY, min_angle_deg: 180.0, ..Default::default() };
+    let mut s = TriangleStats {
+        count: grid.triangles.len(),
+        shape_min: f64::INFINITY,
+        min_angle_deg: 180.0,
+        ..Default::default()
+    };
     for t in &grid.triangles {
         let p = t.map(|i| grid.positions[i as usize]);
         let area = 0.5 * (p[1] - p[0]).cross(&(p[2] - p[0])).norm();
@@ -221,7 +226,7 @@ fn node_stats(grid: &Grid) -> NodeStats {
     }
     let fans = ordered_fans(grid);
     let (mut sum, mut n) = (0.0, 0usize);
-    for v in 0..grid.n_nodes() {
+    for (v, fan) in fans.iter().enumerate() {
         if grid.node_flags[v] != NODE_INTERIOR {
             continue;
         }
@@ -230,7 +235,6 @@ fn node_stats(grid: &Grid) -> NodeStats {
             s.irregular_interior.push(v as u32);
             continue;
         }
-        let fan = &fans[v];
         if fan.len() != 6 {
             continue;
         }
@@ -318,9 +322,18 @@ pub fn summary_table(m: &GridMetrics, model_unit_m: f64) -> String {
         ("member length CoV r".into(), format!("{:.4}", m.members.cov)),
         ("total member length [m]".into(), format!("{:.2}", m.members.total_length * model_unit_m)),
         ("shape factor mean / min".into(), format!("{:.3} / {:.3}", m.triangles.shape_mean, m.triangles.shape_min)),
-        ("angle min / max [deg]".into(), format!("{:.1} / {:.1}", m.triangles.min_angle_deg, m.triangles.max_angle_deg)),
-        ("grid-line kink mean / max [deg]".into(), format!("{:.2} / {:.2}", m.nodes.kink_mean_deg, m.nodes.kink_max_deg)),
-        ("member length types".into(), format!("{} (tol {:.1} mm)", m.types.member_length_types, m.types.length_tolerance * mm)),
+        (
+            "angle min / max [deg]".into(),
+            format!("{:.1} / {:.1}", m.triangles.min_angle_deg, m.triangles.max_angle_deg),
+        ),
+        (
+            "grid-line kink mean / max [deg]".into(),
+            format!("{:.2} / {:.2}", m.nodes.kink_mean_deg, m.nodes.kink_max_deg),
+        ),
+        (
+            "member length types".into(),
+            format!("{} (tol {:.1} mm)", m.types.member_length_types, m.types.length_tolerance * mm),
+        ),
         ("node types".into(), m.types.node_types.to_string()),
     ];
     if let Some(f) = &m.fidelity {

@@ -72,7 +72,9 @@ impl SmoothOptions {
         if !(self.strength > 0.0 && self.strength <= 1.0) {
             return Err(Error::invalid("smoothing.strength", format!("must be in (0, 1], got {}", self.strength)));
         }
-        for (name, v) in [("smoothing.min_angle_deg", self.min_angle_deg), ("smoothing.polish_angle_deg", self.polish_angle_deg)] {
+        for (name, v) in
+            [("smoothing.min_angle_deg", self.min_angle_deg), ("smoothing.polish_angle_deg", self.polish_angle_deg)]
+        {
             if !(0.0..=60.0).contains(&v) {
                 return Err(Error::invalid(name, format!("must be in [0, 60] degrees, got {v}")));
             }
@@ -155,7 +157,10 @@ pub fn map_back(
     let mut held = vec![false; n];
     let mut m1_loops = Vec::with_capacity(grid.loops.len());
     for l in &grid.loops {
-        let k = m1_loop_of.get(l.domain_loop).copied().unwrap_or_else(|| projector.nearest_loop(&positions[l.nodes[0] as usize]));
+        let k = m1_loop_of
+            .get(l.domain_loop)
+            .copied()
+            .unwrap_or_else(|| projector.nearest_loop(&positions[l.nodes[0] as usize]));
         m1_loops.push(k);
         for (i, &v) in l.nodes.iter().enumerate() {
             let v = v as usize;
@@ -261,7 +266,12 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
         for i in 0..m {
             let v = lp.nodes[i] as usize;
             if !grid.held[v] {
-                boundary.push((v, lp.nodes[(i + m - 1) % m] as usize, lp.nodes[(i + 1) % m] as usize, grid.m1_loops[l]));
+                boundary.push((
+                    v,
+                    lp.nodes[(i + m - 1) % m] as usize,
+                    lp.nodes[(i + 1) % m] as usize,
+                    grid.m1_loops[l],
+                ));
             }
         }
     }
@@ -321,7 +331,11 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
             let mut candidates: Vec<usize> = Vec::new();
             for t in &grid.triangles {
                 if max_cos(&grid.positions, *t) > polish_cos {
-                    candidates.extend(t.iter().map(|&v| v as usize).filter(|&v| !grid.held[v] && (tangents[v].is_some() || !on_boundary[v])));
+                    candidates.extend(
+                        t.iter()
+                            .map(|&v| v as usize)
+                            .filter(|&v| !grid.held[v] && (tangents[v].is_some() || !on_boundary[v])),
+                    );
                 }
             }
             candidates.sort_unstable();
@@ -383,11 +397,12 @@ fn polish_node(
             let seed = if n.x.abs() < 0.9 { Vector::x() } else { Vector::y() };
             let t1 = n.cross(&seed).normalize();
             let t2 = n.cross(&t1);
-            (0..8).map(|k| {
-                let a = k as f64 * std::f64::consts::FRAC_PI_4;
-                t1 * a.cos() + t2 * a.sin()
-            })
-            .collect()
+            (0..8)
+                .map(|k| {
+                    let a = k as f64 * std::f64::consts::FRAC_PI_4;
+                    t1 * a.cos() + t2 * a.sin()
+                })
+                .collect()
         }
     };
     let mut step = 0.2 * scale;
@@ -452,7 +467,13 @@ fn relax(
 
 /// Spring force on node `v` towards rest length `mean`, and the stiffness along `direction`
 /// (sum of squared direction cosines; for `None` the count of neighbours).
-fn spring_force(positions: &[Point], adj: &Adjacency, v: usize, mean: f64, direction: Option<&Vector>) -> (Vector, f64) {
+fn spring_force(
+    positions: &[Point],
+    adj: &Adjacency,
+    v: usize,
+    mean: f64,
+    direction: Option<&Vector>,
+) -> (Vector, f64) {
     let p = positions[v];
     let mut force = Vector::zeros();
     let mut stiffness = 0.0;
@@ -480,7 +501,13 @@ struct Sweep<'a> {
 impl Sweep<'_> {
     /// Moves node `v` towards `target` (projected by `project`), halving the step up to three times
     /// while an incident triangle would fold or lose quality.
-    fn try_move(&mut self, grid: &mut MappedGrid, v: usize, target: Point, project: impl Fn(&Point, u32) -> SurfacePoint) {
+    fn try_move(
+        &mut self,
+        grid: &mut MappedGrid,
+        v: usize,
+        target: Point,
+        project: impl Fn(&Point, u32) -> SurfacePoint,
+    ) {
         let start = grid.positions[v];
         let mut step = target - start;
         let mut after = [0.0f64; 12];
@@ -501,7 +528,8 @@ impl Sweep<'_> {
             if ok {
                 grid.faces[v] = s.face;
                 for (i, &t) in self.adj.triangles(v).iter().enumerate() {
-                    self.tri_cos[t as usize] = if i < after.len() { after[i] } else { max_cos(&grid.positions, grid.triangles[t as usize]) };
+                    self.tri_cos[t as usize] =
+                        if i < after.len() { after[i] } else { max_cos(&grid.positions, grid.triangles[t as usize]) };
                 }
                 if attempt > 0 {
                     self.report.moves_halved += 1;

@@ -3,7 +3,9 @@
 //! vertices.
 
 use crate::error::Result;
-use crate::mesh::{closest_point_on_triangle, BoundaryCurves, Point, Topology, TriMesh, TriangleBvh, Vector, DEFAULT_FEATURE_ANGLE_DEG};
+use crate::mesh::{
+    closest_point_on_triangle, BoundaryCurves, Point, Topology, TriMesh, TriangleBvh, Vector, DEFAULT_FEATURE_ANGLE_DEG,
+};
 
 /// Most faces a local walk visits before falling back to the BVH.
 const MAX_WALK_STEPS: usize = 12;
@@ -66,7 +68,11 @@ impl FaceWalker {
             .map(|(f, edges)| {
                 edges.map(|e| {
                     let [a, b] = topo.edge_faces[e as usize];
-                    if a as usize == f { b } else { a }
+                    if a as usize == f {
+                        b
+                    } else {
+                        a
+                    }
                 })
             })
             .collect();
@@ -126,7 +132,8 @@ impl FaceWalker {
         }
         for _ in 0..MAX_WALK_STEPS {
             let face = best.face;
-            let ring = &self.ring[self.ring_offsets[face as usize] as usize..self.ring_offsets[face as usize + 1] as usize];
+            let ring =
+                &self.ring[self.ring_offsets[face as usize] as usize..self.ring_offsets[face as usize + 1] as usize];
             for &g in ring {
                 let c = closest(g);
                 if c.distance_squared < best.distance_squared {

@@ -72,9 +72,17 @@ pub fn run(args: Args) -> CliResult {
         }
         (None, None) => return Err(Error::invalid("input", "give an OBJ file or --surface NAME")),
     };
-    let length = args.length.or(default_length).ok_or_else(|| Error::invalid("--length", "is required for a file input"))?;
+    let length =
+        args.length.or(default_length).ok_or_else(|| Error::invalid("--length", "is required for a file input"))?;
     let surface = Surface::plan_projection(mesh, &SurfaceOptions { model_unit_m: unit, ..Default::default() })?;
-    let params = GridParams { angle_deg: args.angle, dx: args.dx, dy: args.dy, nx: args.nx, ny: args.ny, ..GridParams::with_length(length) };
+    let params = GridParams {
+        angle_deg: args.angle,
+        dx: args.dx,
+        dy: args.dy,
+        nx: args.nx,
+        ny: args.ny,
+        ..GridParams::with_length(length)
+    };
     let (grid, report) = surface.grid(&params)?;
     if let Some(path) = &args.output {
         write::write_obj(&grid, path, args.members)?;
@@ -96,7 +104,8 @@ pub fn run(args: Args) -> CliResult {
 
 /// Minimal OBJ reader (vertices and faces; polygons fanned), until `shellgrid::mesh::io` lands.
 fn read_obj(path: &Path) -> Result<TriMesh, Error> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })?;
     let mut positions = Vec::new();
     let mut triangles = Vec::new();
     for (i, line) in text.lines().enumerate() {
@@ -104,7 +113,10 @@ fn read_obj(path: &Path) -> Result<TriMesh, Error> {
         let mut it = line.split_whitespace();
         match it.next() {
             Some("v") => {
-                let c: Vec<f64> = it.take(3).map(|t| t.parse::<f64>().map_err(|_| parse_err("a vertex needs 3 numbers"))).collect::<Result<_, _>>()?;
+                let c: Vec<f64> = it
+                    .take(3)
+                    .map(|t| t.parse::<f64>().map_err(|_| parse_err("a vertex needs 3 numbers")))
+                    .collect::<Result<_, _>>()?;
                 if c.len() != 3 {
                     return Err(parse_err("a vertex needs 3 numbers"));
                 }
