@@ -18,6 +18,11 @@ pub mod surfaces;
 pub mod genome;
 pub mod frame;
 pub mod optimize;
+pub mod grid;
+pub mod lattice;
+pub mod metrics;
+pub mod smooth;
+pub mod surface;
 
 pub use error::{Error, Result};
 pub use mesh::{MeshInfo, Topology, TriMesh};

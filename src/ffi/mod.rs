@@ -13,6 +13,8 @@ pub mod mesh;
 pub mod status;
 // [ffi modules]
 pub mod frame;
+pub mod grid;
+pub mod surface;
 
 use crate::error::Error;
 use status::*;

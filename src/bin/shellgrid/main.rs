@@ -7,6 +7,7 @@ mod common;
 // [subcommand modules]
 mod analyze;
 mod optimize;
+mod grid;
 
 /// Structured triangular gridshells on free-form roofs.
 #[derive(Parser)]
@@ -18,6 +19,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Structured triangular grid on a roof: lattice, snap, map back, smooth, metrics.
+    Grid(grid::Args),
     // [subcommands]
     /// Analyse a grid as a rigid-jointed space frame (strain energy, forces, buckling).
     Analyze(analyze::Args),
@@ -28,6 +31,7 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: common::CliResult = match cli.command {
+        Command::Grid(args) => grid::run(args),
         // [dispatch]
         Command::Analyze(a) => analyze::run(a),
         Command::Optimize(args) => optimize::run(args),
