@@ -326,6 +326,36 @@ pub enum Error {
         /// What differs.
         reason: String,
     },
+    /// A problem configuration is inconsistent (beyond JSON syntax).
+    #[error("problem configuration `{field}`: {reason}")]
+    InvalidProblem {
+        /// The JSON path of the field.
+        field: String,
+        /// What is wrong and how to fix it.
+        reason: String,
+    },
+    /// A gene vector has the wrong length.
+    #[error("the gene vector has {got} values but the problem has {expected} genes (see `shellgrid genes`)")]
+    GeneCount {
+        /// Values given.
+        got: usize,
+        /// Genes of the problem.
+        expected: usize,
+    },
+    /// A gene value lies outside its slider range.
+    #[error("gene {index} `{gene}` = {value} is outside [{min}, {max}]")]
+    GeneOutOfRange {
+        /// The gene's name.
+        gene: String,
+        /// Its position.
+        index: usize,
+        /// The value given.
+        value: f64,
+        /// Lower bound.
+        min: f64,
+        /// Upper bound.
+        max: f64,
+    },
 }
 
 impl Error {
@@ -370,6 +400,10 @@ impl Error {
             // optimize
             Error::InvalidGene { .. } => SG_ERR_INVALID_GENE,
             Error::ResumeMismatch { .. } => SG_ERR_RESUME_MISMATCH,
+            // genome
+            Error::InvalidProblem { .. } => SG_ERR_INVALID_PROBLEM,
+            Error::GeneCount { .. } => SG_ERR_GENE_COUNT,
+            Error::GeneOutOfRange { .. } => SG_ERR_GENE_OUT_OF_RANGE,
             // lattice / grid / smooth
             Error::InvalidGridLength { .. } => SG_ERR_GRID_LENGTH,
             Error::LatticeTooSmall { .. } => SG_ERR_LATTICE_TOO_SMALL,

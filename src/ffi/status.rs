@@ -91,6 +91,13 @@ pub const SG_ERR_BUCKLING_NOT_CONVERGED: i32 = 120;
 pub const SG_ERR_INVALID_GENE: i32 = 130;
 /// A saved history does not match the problem or the run options it is resumed with.
 pub const SG_ERR_RESUME_MISMATCH: i32 = 131;
+// genome: problem configuration and gene vectors (140-149)
+/// A problem configuration is inconsistent (see the message for the field).
+pub const SG_ERR_INVALID_PROBLEM: i32 = 140;
+/// A gene vector has the wrong number of values.
+pub const SG_ERR_GENE_COUNT: i32 = 141;
+/// A gene value is outside its range.
+pub const SG_ERR_GENE_OUT_OF_RANGE: i32 = 142;
 
 /// The symbolic name of a status code, NUL-terminated (for `sg_status_name`).
 pub fn name(code: i32) -> &'static str {
@@ -139,6 +146,10 @@ pub fn name(code: i32) -> &'static str {
         SG_ERR_ANCHOR_OFF_SURFACE => "SG_ERR_ANCHOR_OFF_SURFACE\0",
         SG_ERR_GRID_TOPOLOGY => "SG_ERR_GRID_TOPOLOGY\0",
         SG_ERR_MAP_BACK_FAILED => "SG_ERR_MAP_BACK_FAILED\0",
+        // genome
+        SG_ERR_INVALID_PROBLEM => "SG_ERR_INVALID_PROBLEM\0",
+        SG_ERR_GENE_COUNT => "SG_ERR_GENE_COUNT\0",
+        SG_ERR_GENE_OUT_OF_RANGE => "SG_ERR_GENE_OUT_OF_RANGE\0",
         // [status names]
         _ => "SG_UNKNOWN_STATUS\0",
     }
