@@ -238,7 +238,7 @@ struct ObjCounts {
 }
 
 /// Resolves one OBJ index (1-based or negative) against `count` elements defined so far.
-fn resolve_obj_index(line: usize, token: &str, kind: &str, count: usize) -> Result<usize> {
+fn resolve_obj_index(line: usize, token: &str, (kind, kinds): (&str, &str), count: usize) -> Result<usize> {
     let i: i64 =
         token.parse().map_err(|_| parse_error("OBJ", line, format!("{kind} index `{token}` is not an integer")))?;
     let resolved = if i > 0 {
@@ -252,7 +252,7 @@ fn resolve_obj_index(line: usize, token: &str, kind: &str, count: usize) -> Resu
         return Err(parse_error(
             "OBJ",
             line,
-            format!("{kind} index {i} is out of range: {count} {kind}s are defined before this line"),
+            format!("{kind} index {i} is out of range: {count} {kinds} are defined before this line"),
         ));
     }
     Ok(resolved as usize)
@@ -268,15 +268,15 @@ fn parse_obj_corner(line: usize, token: &str, counts: &ObjCounts) -> Result<u32>
             format!("face corner `{token}` is not of the form v, v/vt, v//vn or v/vt/vn"),
         ));
     }
-    let v = resolve_obj_index(line, parts[0], "vertex", counts.v)?;
+    let v = resolve_obj_index(line, parts[0], ("vertex", "vertices"), counts.v)?;
     if let Some(vt) = parts.get(1).filter(|s| !s.is_empty()) {
-        resolve_obj_index(line, vt, "texture coordinate", counts.vt)?;
+        resolve_obj_index(line, vt, ("texture coordinate", "texture coordinates"), counts.vt)?;
     }
     if let Some(vn) = parts.get(2) {
         if vn.is_empty() {
             return Err(parse_error("OBJ", line, format!("face corner `{token}` has an empty normal index")));
         }
-        resolve_obj_index(line, vn, "normal", counts.vn)?;
+        resolve_obj_index(line, vn, ("normal", "normals"), counts.vn)?;
     }
     u32::try_from(v).map_err(|_| parse_error("OBJ", line, "vertex index does not fit in 32 bits"))
 }
@@ -723,7 +723,7 @@ mod tests {
             ("v nan 0 0\n", "not finite"),
             ("v 0 inf 0\n", "not finite"),
             ("f 0 1 2\n", "index 0 is invalid"),
-            ("f 1 2 4\n", "vertex index 4 is out of range"),
+            ("f 1 2 4\n", "vertex index 4 is out of range: 3 vertices are defined"),
             ("f 1 2 -4\n", "vertex index -4 is out of range"),
             ("f 1 2\n", "at least 3 vertices"),
             ("f\n", "at least 3 vertices"),

@@ -1,4 +1,39 @@
 //! Helpers shared by the subcommands.
 
+use serde::Serialize;
+use shellgrid::Error;
+use std::path::Path;
+
 /// What a subcommand returns: library errors print as `error: <message>` and exit with code 2.
 pub type CliResult = Result<(), shellgrid::Error>;
+
+/// Pretty-printed JSON of a report, with a trailing newline.
+pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
+    serde_json::to_string_pretty(value)
+        .map(|s| s + "\n")
+        .map_err(|e| Error::invalid("report", format!("cannot be written as JSON: {e}")))
+}
+
+/// Writes a report as pretty-printed JSON to `path`.
+pub fn write_json<T: Serialize>(path: &Path, value: &T) -> CliResult {
+    std::fs::write(path, to_json(value)?)
+        .map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })
+}
+
+/// Creates a directory and its parents.
+pub fn create_dir(path: &Path) -> CliResult {
+    std::fs::create_dir_all(path).map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })
+}
+
+/// A readable name for a model unit given in metres: "mm", "cm", "m" or "<x> m".
+pub fn unit_name(model_unit_m: f64) -> String {
+    [(0.001, "mm"), (0.01, "cm"), (1.0, "m")]
+        .iter()
+        .find(|(u, _)| *u == model_unit_m)
+        .map_or_else(|| format!("{model_unit_m} m"), |(_, name)| name.to_string())
+}
+
+/// The symbolic C status name of an error (e.g. "SG_ERR_PARSE"), for JSON reports.
+pub fn status_name(e: &Error) -> &'static str {
+    shellgrid::ffi::status::name(e.code()).trim_end_matches('\0')
+}

@@ -4,6 +4,9 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 mod common;
+mod demo;
+mod surface;
+mod validate;
 // [subcommand modules]
 
 /// Structured triangular gridshells on free-form roofs.
@@ -16,12 +19,21 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Write a built-in roof to a mesh file, or list them (`--list`).
+    Surface(surface::Args),
+    /// Check a mesh file as a roof surface: counts, boundary loops, Euler characteristic, or the error.
+    Validate(validate::Args),
+    /// Run the default case study end to end and write its files (default `out/demo/`).
+    Demo(demo::Args),
     // [subcommands]
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: common::CliResult = match cli.command {
+        Command::Surface(a) => surface::run(a),
+        Command::Validate(a) => validate::run(a),
+        Command::Demo(a) => demo::run(a),
         // [dispatch]
     };
     match result {
