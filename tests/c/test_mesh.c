@@ -136,6 +136,10 @@ static void test_validate_arguments(void) {
     CHECK(info.n_faces == 99);
     info.struct_size = 0;
     CHECK_STATUS(sg_mesh_validate(SQUARE_XYZ, 4, SQUARE_TRI, 2, &info), SG_ERR_STRUCT_SIZE);
+    /* a newer caller's larger struct is accepted and its struct_size kept */
+    info.struct_size = (uint32_t)sizeof(SgMeshInfo) + 8;
+    CHECK_STATUS(sg_mesh_validate(SQUARE_XYZ, 4, SQUARE_TRI, 2, &info), SG_OK);
+    CHECK(info.struct_size == sizeof(SgMeshInfo) + 8 && info.n_faces == 2);
 }
 
 /* Errors are thread-local: a failure on another thread leaves this thread's message alone. */
@@ -167,8 +171,10 @@ static void test_builtin_names(size_t *count_out) {
     CHECK_STATUS(sg_builtin_surface_name(0, NULL, 0, &len), SG_OK);
     CHECK(len == strlen("case-study") + 1);
     char small[4] = "xyz";
+    len = 0;
     CHECK_STATUS(sg_builtin_surface_name(0, small, sizeof small, &len), SG_ERR_BUFFER_TOO_SMALL);
     CHECK(strcmp(small, "xyz") == 0);
+    CHECK(len == strlen("case-study") + 1); /* the needed size, so the caller can retry */
     char name[32];
     CHECK_STATUS(sg_builtin_surface_name(0, name, sizeof name, &len), SG_OK);
     CHECK(strcmp(name, "case-study") == 0);
