@@ -6,12 +6,26 @@ use shellgrid::surfaces;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-/// A fresh, empty scratch directory for one test.
-fn scratch(test: &str) -> PathBuf {
+/// A fresh, empty scratch directory for one test, removed when dropped.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn join(&self, name: &str) -> PathBuf {
+        self.0.join(name)
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn scratch(test: &str) -> Scratch {
     let dir = std::env::temp_dir().join(format!("shellgrid-cli-{}-{test}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    dir
+    Scratch(dir)
 }
 
 fn shellgrid(args: &[&str]) -> Output {
@@ -57,7 +71,7 @@ fn every_builtin_roof_is_written_and_validates_with_its_counts() {
     let dir = scratch("builtin");
     for name in surfaces::NAMES {
         let s = surfaces::builtin_cached(name).unwrap();
-        let file = dir.join(format!("{name}.obj"));
+        let file = dir.join(&format!("{name}.obj"));
         let o = shellgrid(&["surface", name, "-o", path(&file)]);
         assert!(o.status.success(), "{}", stderr(&o));
         let (back, _) = io::read_obj(&file).unwrap();

@@ -291,6 +291,17 @@ fn parse_obj_corner(line: usize, token: &str, counts: &ObjCounts) -> Result<u32>
 /// # Errors
 /// [`Error::Parse`] with the 1-based line number: a bad or non-finite number, an index that is 0,
 /// not an integer or out of range, a face with fewer than 3 corners, an unknown statement.
+///
+/// # Example
+/// ```
+/// use shellgrid::mesh::io::parse_obj;
+/// let (mesh, report) = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")?;
+/// assert_eq!(mesh.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+/// assert_eq!(report.polygons_triangulated, 1);
+/// let err = parse_obj("v 0 0 0\nf 1 2 3\n").unwrap_err();
+/// assert!(err.to_string().starts_with("OBJ parse error at line 2"));
+/// # Ok::<(), shellgrid::Error>(())
+/// ```
 pub fn parse_obj(text: &str) -> Result<(TriMesh, ReadReport)> {
     let mut report = ReadReport { format: "OBJ".into(), ..Default::default() };
     let mut positions = Vec::new();
