@@ -4,6 +4,9 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 mod common;
+mod demo;
+mod surface;
+mod validate;
 // [subcommand modules]
 mod analyze;
 mod optimize;
@@ -21,6 +24,12 @@ struct Cli {
 enum Command {
     /// Structured triangular grid on a roof: lattice, snap, map back, smooth, metrics.
     Grid(grid::Args),
+    /// Write a built-in roof to a mesh file, or list them (`--list`).
+    Surface(surface::Args),
+    /// Check a mesh file as a roof surface: counts, boundary loops, Euler characteristic, or the error.
+    Validate(validate::Args),
+    /// Run the default case study end to end and write its files (default `out/demo/`).
+    Demo(demo::Args),
     // [subcommands]
     /// Analyse a grid as a rigid-jointed space frame (strain energy, forces, buckling).
     Analyze(analyze::Args),
@@ -32,6 +41,9 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: common::CliResult = match cli.command {
         Command::Grid(args) => grid::run(args),
+        Command::Surface(a) => surface::run(a),
+        Command::Validate(a) => validate::run(a),
+        Command::Demo(a) => demo::run(a),
         // [dispatch]
         Command::Analyze(a) => analyze::run(a),
         Command::Optimize(args) => optimize::run(args),
