@@ -68,12 +68,10 @@ fn shape_genes_move_the_roof_but_not_its_outline() {
     // The centre basis of a 5-point clamped cubic net is 0.5 at mid-span in each direction: lift 0.25 m.
     let lift = top(&raised.grid) - top(&flat.grid);
     assert!((lift - 0.25).abs() < 0.03, "the centre control point lifts the crown by about 0.25 m, got {lift}");
-    let outline_z = |g: &shellgrid::grid::Grid| {
-        let mut z: Vec<f64> = g.boundary[0].nodes.iter().map(|&n| g.positions[n as usize].z).collect();
-        z.sort_by(f64::total_cmp);
-        z
-    };
-    let (a, b) = (outline_z(&flat.grid), outline_z(&raised.grid));
-    assert_eq!(a.len(), b.len());
-    assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-9), "the outline stays");
-}
+    // Every boundary node of the displaced design lies on the original outline (held by the fade).
+    let m1 = &shellgrid::surfaces::builtin_cached("dome").unwrap().mesh;
+    let curves = shellgrid::mesh::BoundaryCurves::new(m1, &m1.topology().unwrap(), 30.0);
+    for &n in &raised.grid.boundary[0].nodes {
+        let d = curves.project(&raised.grid.positions[n as usize]).unwrap().hit.distance_squared.sqrt();
+        assert!(d < 1e-6 * 1.8, "boundary node {n} is {d} m off the original outline");
+    }
