@@ -75,3 +75,4 @@ fn shape_genes_move_the_roof_but_not_its_outline() {
         let d = curves.project(&raised.grid.positions[n as usize]).unwrap().hit.distance_squared.sqrt();
         assert!(d < 1e-6 * 1.8, "boundary node {n} is {d} m off the original outline");
     }
+}
