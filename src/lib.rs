@@ -15,12 +15,12 @@ pub mod mesh;
 pub mod surfaces;
 // further pipeline stages (one module each) are declared below, in pipeline order
 // [stage modules]
-pub mod genome;
 pub mod frame;
-pub mod optimize;
+pub mod genome;
 pub mod grid;
 pub mod lattice;
 pub mod metrics;
+pub mod optimize;
 pub mod smooth;
 pub mod surface;
 

@@ -40,15 +40,23 @@ fn bad_gene_vectors_are_typed_errors() {
 #[test]
 fn bad_configs_name_the_field() {
     let bad = |text: &str| GridProblem::from_json(text, Path::new(".")).unwrap_err().to_string();
-    let e = bad(r#"{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 0, "max": 60}], "objectives": ["neg_buckling_factor"]}"#);
+    let e = bad(
+        r#"{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 0, "max": 60}], "objectives": ["neg_buckling_factor"]}"#,
+    );
     assert!(e.contains("buckling_modes"), "{e}");
-    let e = bad(r#"{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 60, "max": 0}], "objectives": ["length_cov"]}"#);
+    let e = bad(
+        r#"{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 60, "max": 0}], "objectives": ["length_cov"]}"#,
+    );
     assert!(e.contains("min 60 > max 0"), "{e}");
     let e = bad(r#"{"surface": {"builtin": "nope"}, "genes": [], "objectives": ["length_cov"]}"#);
     assert!(e.contains("unknown built-in surface"), "{e}");
-    let e = bad(r#"{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 0, "max": 60, "relative_to_length": true}], "objectives": ["length_cov"]}"#);
+    let e = bad(
+        r#"{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 0, "max": 60, "relative_to_length": true}], "objectives": ["length_cov"]}"#,
+    );
     assert!(e.contains("genes[0].relative_to_length"), "{e}");
-    let e = bad(r#"{"surface": {"file": "roof.obj"}, "genes": [{"name": "angle", "min": 0, "max": 60}], "objectives": ["length_cov"]}"#);
+    let e = bad(
+        r#"{"surface": {"file": "roof.obj"}, "genes": [{"name": "angle", "min": 0, "max": 60}], "objectives": ["length_cov"]}"#,
+    );
     assert!(e.contains("roof.obj"), "{e}");
 }
 

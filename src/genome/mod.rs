@@ -10,5 +10,7 @@ pub mod config;
 mod problem;
 pub mod shape;
 
-pub use config::{ConstraintConfig, GeneConfig, GeneTarget, ObjectiveKind, ProblemConfig, StructureConfig, SurfaceSource};
+pub use config::{
+    ConstraintConfig, GeneConfig, GeneTarget, ObjectiveKind, ProblemConfig, StructureConfig, SurfaceSource,
+};
 pub use problem::{Design, FrameSummary, GridProblem, Scores};

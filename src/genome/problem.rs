@@ -29,8 +29,12 @@ use std::path::Path;
 enum Role {
     Length,
     Angle,
-    Dx { relative: bool },
-    Dy { relative: bool },
+    Dx {
+        relative: bool,
+    },
+    Dy {
+        relative: bool,
+    },
     BoundaryIterations,
     InteriorIterations,
     Strength,
@@ -132,12 +136,18 @@ impl GridProblem {
         let shape = shape_setup(&config.genes, &m1, &surface, base_params.length)?;
         let needs_frame = config.objectives.iter().any(|o| o.needs_frame())
             || config.constraints.iter().any(ConstraintConfig::needs_frame);
-        let structure =
-            if needs_frame { Some(structure_options(&config, model_unit_m, builtin.map(|b| &b.supports[..]))?) } else { None };
+        let structure = if needs_frame {
+            Some(structure_options(&config, model_unit_m, builtin.map(|b| &b.supports[..]))?)
+        } else {
+            None
+        };
         let wants_buckling = config.objectives.contains(&ObjectiveKind::NegBucklingFactor)
             || config.constraints.iter().any(|c| matches!(c, ConstraintConfig::Buckling { .. }));
         if wants_buckling && config.structure.buckling_modes == 0 {
-            return Err(problem_error("structure.buckling_modes", "a buckling objective or constraint needs buckling_modes >= 1"));
+            return Err(problem_error(
+                "structure.buckling_modes",
+                "a buckling objective or constraint needs buckling_modes >= 1",
+            ));
         }
         let objective_names = config.objectives.iter().map(|o| o.name().to_string()).collect();
         let constraint_names = config.constraints.iter().map(|c| c.name().to_string()).collect();
@@ -186,7 +196,13 @@ impl GridProblem {
                     return Err(Error::NonFinite { name: format!("gene `{}`", g.name), index: i });
                 }
                 if v < g.min || v > g.max {
-                    return Err(Error::GeneOutOfRange { gene: g.name.clone(), index: i, value: v, min: g.min, max: g.max });
+                    return Err(Error::GeneOutOfRange {
+                        gene: g.name.clone(),
+                        index: i,
+                        value: v,
+                        min: g.min,
+                        max: g.max,
+                    });
                 }
                 Ok(g.quantise(v))
             })
@@ -285,7 +301,8 @@ impl GridProblem {
                     ConstraintConfig::Utilisation { max } => need(&summary)?.max_utilisation / max - 1.0,
                     ConstraintConfig::Buckling { min } => 1.0 - buckling(&summary)? / min,
                     ConstraintConfig::Displacement { span_ratio } => {
-                        need(&summary)?.max_displacement_m * span_ratio / (self.span * self.surface_options.model_unit_m)
+                        need(&summary)?.max_displacement_m * span_ratio
+                            / (self.span * self.surface_options.model_unit_m)
                             - 1.0
                     }
                     ConstraintConfig::ValidGrid { min_angle_deg } => {
@@ -483,7 +500,12 @@ fn smallest_length(genes: &[GeneSpec], roles: &[Role], fixed: f64) -> f64 {
 }
 
 /// Prepares the undisplaced surface (remesh + flatten once).
-fn prepare_surface(m1: &TriMesh, options: &SurfaceOptions, config: &ProblemConfig, smallest_length: f64) -> Result<Surface> {
+fn prepare_surface(
+    m1: &TriMesh,
+    options: &SurfaceOptions,
+    config: &ProblemConfig,
+    smallest_length: f64,
+) -> Result<Surface> {
     let _ = (config, smallest_length);
     Surface::plan_projection(m1.clone(), options)
 }
@@ -511,11 +533,8 @@ fn shape_setup(configs: &[GeneConfig], m1: &TriMesh, surface: &Surface, length: 
     // Plan distance to the boundary loops: a segment index over the loops flattened to z = 0.
     let topo = m1.topology()?;
     let flat: Vec<Point> = m1.positions.iter().map(|p| Point::new(p.x, p.y, 0.0)).collect();
-    let segments = topo
-        .boundary_loops
-        .iter()
-        .flat_map(|l| (0..l.len()).map(move |i| [l[i], l[(i + 1) % l.len()]]))
-        .collect();
+    let segments =
+        topo.boundary_loops.iter().flat_map(|l| (0..l.len()).map(move |i| [l[i], l[(i + 1) % l.len()]])).collect();
     let outline = SegmentBvh::new(flat.clone(), segments);
     let m1_outline_distance =
         flat.iter().map(|p| outline.closest_point(p).map_or(0.0, |h| h.distance_squared.sqrt())).collect();
@@ -537,8 +556,9 @@ fn structure_options(
     let s = &config.structure;
     crate::error::ensure_finite("structure.load_kn_m2", s.load_kn_m2)?;
     let supports = if s.supports.trim() == "builtin" {
-        let points = builtin_supports
-            .ok_or_else(|| problem_error("structure.supports", "`builtin` supports need a built-in surface; give auto:N or points"))?;
+        let points = builtin_supports.ok_or_else(|| {
+            problem_error("structure.supports", "`builtin` supports need a built-in surface; give auto:N or points")
+        })?;
         SupportSpec::Points(points.to_vec())
     } else {
         SupportSpec::parse(&s.supports)?
@@ -555,7 +575,11 @@ fn structure_options(
         model_unit_m,
         supports,
         support_kind: SupportKind::parse(&s.support_kind)?,
-        buckling: BucklingOptions { modes: s.buckling_modes, subdivisions: s.buckling_subdivisions, ..BucklingOptions::default() },
+        buckling: BucklingOptions {
+            modes: s.buckling_modes,
+            subdivisions: s.buckling_subdivisions,
+            ..BucklingOptions::default()
+        },
         ..StructureOptions::default()
     })
 }

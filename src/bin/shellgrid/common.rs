@@ -37,3 +37,10 @@ pub fn unit_name(model_unit_m: f64) -> String {
 pub fn status_name(e: &Error) -> &'static str {
     shellgrid::ffi::status::name(e.code()).trim_end_matches('\0')
 }
+
+/// Loads a problem configuration; file surfaces are relative to the configuration's folder.
+pub fn load_problem(path: &Path) -> Result<shellgrid::genome::GridProblem, Error> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })?;
+    shellgrid::genome::GridProblem::from_json(&text, path.parent().unwrap_or(Path::new(".")))
+}

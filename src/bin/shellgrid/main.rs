@@ -9,8 +9,10 @@ mod surface;
 mod validate;
 // [subcommand modules]
 mod analyze;
-mod optimize;
+mod evaluate;
+mod genes;
 mod grid;
+mod optimize;
 
 /// Structured triangular gridshells on free-form roofs.
 #[derive(Parser)]
@@ -31,6 +33,10 @@ enum Command {
     /// Run the default case study end to end and write its files (default `out/demo/`).
     Demo(demo::Args),
     // [subcommands]
+    /// List a problem's genes, objectives and constraints (JSON), for external optimisers.
+    Genes(genes::Args),
+    /// Evaluate one gene vector of a problem: objectives, constraints, optionally its grid files.
+    Evaluate(evaluate::Args),
     /// Analyse a grid as a rigid-jointed space frame (strain energy, forces, buckling).
     Analyze(analyze::Args),
     /// Multi-objective optimisation (NSGA-II) of a built-in benchmark.
@@ -45,6 +51,8 @@ fn main() -> ExitCode {
         Command::Validate(a) => validate::run(a),
         Command::Demo(a) => demo::run(a),
         // [dispatch]
+        Command::Genes(a) => genes::run(a),
+        Command::Evaluate(a) => evaluate::run(a),
         Command::Analyze(a) => analyze::run(a),
         Command::Optimize(args) => optimize::run(args),
     };
