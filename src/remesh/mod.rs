@@ -1,0 +1,219 @@
+//! Isotropic remeshing (step 1 of the method: M1 -> M2): a mesh with near-uniform edge length on the
+//! same surface, with the same outline, holes and corners.
+//!
+//! Follows Botsch & Kobbelt, *A remeshing approach to multiresolution modeling* (SGP 2004), as
+//! pmp-library's `uniform_remeshing` and CGAL's `isotropic_remeshing` implement it. Each iteration:
+//! 1. split edges longer than 4/3 L at their midpoint ([`split`]),
+//! 2. collapse edges shorter than 4/5 L unless that creates an edge longer than 4/3 L, folds a face or
+//!    breaks the link condition ([`collapse`]),
+//! 3. flip edges that bring vertex valences closer to their targets: 6 inside, and on the boundary
+//!    one more than the number of 60-degree wedges in the vertex's interior angle (4 on a straight
+//!    boundary, 2 at a sharp corner) ([`flip`]),
+//! 4. tangential relaxation: area-weighted centroid, tangential component only ([`relax`]),
+//! 5. projection onto M1 ([`project`]).
+//!
+//! Boundary vertices move only along the boundary polyline of their own loop of M1 (an arc-length
+//! parameter, [`project`]); boundary edges are split and collapsed too, so the boundary gets the same
+//! spacing. Corners (boundary turning angle above `feature_angle_deg`) and `fixed_vertices` are
+//! locked: never moved, never collapsed away. A final pass flips edges whose flip raises the smaller
+//! of the two triangles' minimum angles (caps and needles left by the valence flips).
+//!
+//! Ears (a face with two boundary edges at a non-corner vertex) are avoided: a flip never leaves a
+//! boundary vertex with fewer edges than its target allows, and the link condition refuses collapses
+//! that make a face of boundary edges only.
+
+mod collapse;
+mod flip;
+mod halfedge;
+mod project;
+pub mod quality;
+mod relax;
+mod report;
+mod split;
+
+pub use quality::{mesh_quality, MeshQuality};
+pub use report::RemeshReport;
+
+use crate::error::{ensure_positive, Error, Result};
+use crate::mesh::{BoundaryCurves, Point, TriMesh, DEFAULT_FEATURE_ANGLE_DEG};
+use halfedge::{HalfEdgeMesh, INVALID};
+use project::Reference;
+use std::time::Instant;
+
+/// Options of [`remesh`]. Build with [`RemeshOptions::new`] (the target length has no sensible
+/// default: it depends on the model's units and the grid wanted).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RemeshOptions {
+    /// Target edge length L, model units (> 0).
+    pub target_length: f64,
+    /// Number of split / collapse / flip / relax / project rounds (default 10).
+    pub iterations: u32,
+    /// Boundary vertices of M1 whose polyline turns by more than this angle (degrees, in [0, 180])
+    /// are corners: kept exactly (default 30).
+    pub feature_angle_deg: f64,
+    /// Indices of input vertices that must stay exactly where they are (e.g. support points).
+    pub fixed_vertices: Vec<u32>,
+    /// Refuse inputs whose output would have more faces than this (default 5 000 000).
+    pub max_faces: u64,
+    /// Tangential relaxation sweeps per iteration, each followed by projection (default 2).
+    pub relaxation_steps: u32,
+}
+
+impl RemeshOptions {
+    /// Default iterations: 10 (as pmp-library and the MeshLab comparison use).
+    pub const DEFAULT_ITERATIONS: u32 = 10;
+    /// Default output size limit in faces.
+    pub const DEFAULT_MAX_FACES: u64 = 5_000_000;
+
+    /// Options with target edge length `target_length` (model units) and every other field default.
+    pub fn new(target_length: f64) -> Self {
+        RemeshOptions {
+            target_length,
+            iterations: Self::DEFAULT_ITERATIONS,
+            feature_angle_deg: DEFAULT_FEATURE_ANGLE_DEG,
+            fixed_vertices: Vec::new(),
+            max_faces: Self::DEFAULT_MAX_FACES,
+            relaxation_steps: 2,
+        }
+    }
+}
+
+/// Remeshes `mesh` (M1) into an isotropic mesh M2 with edges close to `opts.target_length`.
+///
+/// The output lies on M1, keeps its outline, holes, corners and fixed vertices (exact positions), and
+/// has the same Euler characteristic and boundary-loop count. The report holds the quality figures.
+///
+/// # Errors
+/// - any [`TriMesh::validate`] error for an invalid input;
+/// - [`Error::NonFinite`] / [`Error::InvalidArgument`] for a NaN or non-positive target length, a
+///   target length above half the mesh's bounding-box diagonal (the mesh would collapse to a few
+///   faces), a feature angle outside [0, 180], zero iterations or a fixed vertex out of range;
+/// - [`Error::TooLarge`] when the estimated output (area / (sqrt(3)/4 L^2) faces) exceeds `max_faces`.
+pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshReport)> {
+    let start = Instant::now();
+    let info = mesh.validate()?;
+    check_options(mesh, opts, info.bbox.diagonal(), info.area)?;
+    let topo = mesh.topology()?;
+    let curves = BoundaryCurves::new(mesh, &topo, opts.feature_angle_deg);
+    let mut r = Remesher::new(mesh, &topo.boundary_loops, &curves, opts);
+    for _ in 0..opts.iterations {
+        r.iterate(opts.relaxation_steps);
+    }
+    r.improve_angles();
+    let (out, map) = r.mesh.to_trimesh();
+    let corners: Vec<u32> = curves.corners.iter().map(|&v| map[v as usize]).collect();
+    let fixed: Vec<u32> = opts.fixed_vertices.iter().map(|&v| map[v as usize]).collect();
+    let report = report::build(mesh, &curves, &r.reference, &out, opts, corners, fixed, start)?;
+    Ok((out, report))
+}
+
+fn check_options(mesh: &TriMesh, opts: &RemeshOptions, diagonal: f64, area: f64) -> Result<()> {
+    let l = ensure_positive("target_length", opts.target_length)?;
+    if l > 0.5 * diagonal {
+        return Err(Error::invalid(
+            "target_length",
+            format!(
+                "{l} is larger than half the mesh's bounding-box diagonal ({:.6}): the mesh would shrink to a \
+                 handful of faces; use a length of about diagonal / 40 = {:.6} (model units)",
+                0.5 * diagonal,
+                diagonal / 40.0
+            ),
+        ));
+    }
+    if !(0.0..=180.0).contains(&opts.feature_angle_deg) {
+        return Err(Error::invalid(
+            "feature_angle_deg",
+            format!("{} is outside [0, 180] degrees; the default is 30", opts.feature_angle_deg),
+        ));
+    }
+    if opts.iterations == 0 {
+        return Err(Error::invalid("iterations", "must be at least 1 (default 10)"));
+    }
+    if let Some(&v) = opts.fixed_vertices.iter().find(|&&v| v as usize >= mesh.n_vertices()) {
+        return Err(Error::invalid(
+            "fixed_vertices",
+            format!("vertex {v} does not exist: the input has {} vertices (0-based indices)", mesh.n_vertices()),
+        ));
+    }
+    let estimated = area / (3f64.sqrt() / 4.0 * l * l);
+    if estimated > opts.max_faces as f64 {
+        let min_l = (area / (3f64.sqrt() / 4.0 * opts.max_faces as f64)).sqrt();
+        return Err(Error::TooLarge {
+            what: "remeshed faces".into(),
+            estimated: estimated.min(usize::MAX as f64) as usize,
+            limit: opts.max_faces.min(usize::MAX as u64) as usize,
+            hint: format!(
+                "surface area {area:.6} at target length {l} needs that many triangles; use a target length of \
+                 at least {min_l:.6} or raise max_faces"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The working state: the dynamic mesh M2, per-vertex boundary and lock attributes, and M1.
+pub(crate) struct Remesher {
+    mesh: HalfEdgeMesh,
+    /// Locked vertices (corners, fixed vertices) never move and are never removed.
+    locked: Vec<bool>,
+    /// Boundary loop of each boundary vertex (`INVALID` inside).
+    loop_of: Vec<u32>,
+    /// Arc-length parameter of each boundary vertex on its loop.
+    param: Vec<f64>,
+    reference: Reference,
+    /// Split threshold 4/3 L.
+    high: f64,
+    /// Collapse threshold 4/5 L.
+    low: f64,
+}
+
+impl Remesher {
+    fn new(mesh: &TriMesh, loops: &[Vec<u32>], curves: &BoundaryCurves, opts: &RemeshOptions) -> Self {
+        let n = mesh.n_vertices();
+        let reference = Reference::new(mesh, loops);
+        let mut locked = vec![false; n];
+        let mut loop_of = vec![INVALID; n];
+        let mut param = vec![0.0; n];
+        for (l, lp) in loops.iter().enumerate() {
+            for (i, &v) in lp.iter().enumerate() {
+                loop_of[v as usize] = l as u32;
+                param[v as usize] = reference.loops[l].vertex_param(i);
+            }
+        }
+        for &v in curves.corners.iter().chain(&opts.fixed_vertices) {
+            locked[v as usize] = true;
+        }
+        let l = opts.target_length;
+        Remesher {
+            mesh: HalfEdgeMesh::from_trimesh(mesh),
+            locked,
+            loop_of,
+            param,
+            reference,
+            high: 4.0 / 3.0 * l,
+            low: 4.0 / 5.0 * l,
+        }
+    }
+
+    fn iterate(&mut self, relaxation_steps: u32) {
+        self.split_long_edges();
+        self.collapse_short_edges();
+        self.equalize_valences();
+        for _ in 0..relaxation_steps {
+            self.relax_and_project();
+        }
+    }
+
+    /// Where a split of edge (a, b) puts its new vertex, with its loop and boundary parameter:
+    /// the midpoint, or for a boundary edge the midpoint along the M1 boundary arc between a and b.
+    fn split_point(&self, a: u32, b: u32, boundary: bool) -> (Point, u32, f64) {
+        if boundary {
+            let l = self.loop_of[a as usize];
+            let curve = &self.reference.loops[l as usize];
+            let s = curve.mid(self.param[a as usize], self.param[b as usize]);
+            (curve.eval(s), l, s)
+        } else {
+            (nalgebra::center(&self.mesh.pos[a as usize], &self.mesh.pos[b as usize]), INVALID, 0.0)
+        }
+    }
+}

@@ -1,0 +1,85 @@
+//! Steps 4 and 5 of a remeshing iteration: tangential relaxation and projection onto M1.
+//!
+//! Interior vertices move to the area-weighted centroid of their faces' centroids, restricted to the
+//! tangent plane (the component along the vertex normal is removed), as in Botsch & Kobbelt 2004 and
+//! pmp-library's `tangential_smoothing`; then to their closest point on M1. Boundary vertices move
+//! along their own M1 loop to the arc-length midpoint of their two boundary neighbours (1D Laplacian),
+//! which keeps them on the outline, between their neighbours, and evens out the boundary spacing.
+//! All updates are computed from the old positions (Jacobi), in parallel, then applied: the result
+//! does not depend on the thread count.
+
+use super::{Remesher, INVALID};
+use crate::mesh::{Point, Vector};
+use rayon::prelude::*;
+
+impl Remesher {
+    /// One relaxation sweep followed by projection.
+    pub(super) fn relax_and_project(&mut self) {
+        let m = &self.mesh;
+        let n = m.n_vertex_slots();
+        let mut normal = vec![Vector::zeros(); n];
+        for f in m.faces() {
+            let c = m.face_cross(f);
+            for v in m.face_vertices(f) {
+                normal[v as usize] += c;
+            }
+        }
+        let updates: Vec<Option<(Point, f64)>> = (0..n as u32)
+            .into_par_iter()
+            .map(|v| {
+                if m.vertex_deleted(v) || self.locked[v as usize] {
+                    None
+                } else if self.loop_of[v as usize] != INVALID {
+                    Some(self.boundary_update(v))
+                } else {
+                    Some((self.interior_update(v, &normal[v as usize]), 0.0))
+                }
+            })
+            .collect();
+        for (v, u) in updates.into_iter().enumerate() {
+            if let Some((p, s)) = u {
+                self.mesh.pos[v] = p;
+                self.param[v] = s;
+            }
+        }
+    }
+
+    /// Relaxed and projected position of interior vertex `v`.
+    fn interior_update(&self, v: u32, normal: &Vector) -> Point {
+        let m = &self.mesh;
+        let p = m.pos[v as usize];
+        let mut weighted = Vector::zeros();
+        let mut area = 0.0;
+        for h in m.outgoing(v) {
+            let a = m.pos[m.to(h) as usize];
+            let b = m.pos[m.to(m.next(h)) as usize];
+            let w = (a - p).cross(&(b - p)).norm();
+            weighted += ((p.coords + a.coords + b.coords) / 3.0) * w;
+            area += w;
+        }
+        if area <= 0.0 {
+            return p;
+        }
+        let mut u = weighted / area - p.coords;
+        let len = normal.norm();
+        if len > 0.0 {
+            let nn = normal / len;
+            u -= nn * nn.dot(&u);
+        }
+        self.reference.project(&(p + u))
+    }
+
+    /// Relaxed position and arc-length parameter of boundary vertex `v`.
+    fn boundary_update(&self, v: u32) -> (Point, f64) {
+        let m = &self.mesh;
+        let h = m.out_halfedge(v);
+        let next = m.to(h);
+        let prev = m.from(m.prev(h));
+        let curve = &self.reference.loops[self.loop_of[v as usize] as usize];
+        let s = self.param[v as usize];
+        let d_prev = curve.forward(self.param[prev as usize], s);
+        let d_next = curve.forward(s, self.param[next as usize]);
+        let s_new = curve.wrap(s + 0.5 * (d_next - d_prev));
+        (curve.eval(s_new), s_new)
+    }
+}
