@@ -17,7 +17,12 @@ impl Remesher {
         let mut total = 0;
         for _ in 0..MAX_SWEEPS {
             let mut collapses = 0;
-            for e in 0..self.mesh.n_edge_slots() as u32 {
+            let mut candidates: Vec<(f64, u32)> = (0..self.mesh.n_edge_slots() as u32)
+                .filter(|&e| !self.mesh.edge_deleted(e))
+                .map(|e| (self.mesh.edge_length(e), e))
+                .filter(|&(l, _)| l < self.low)
+                .collect();
+            for (_, e) in candidates {
                 if self.mesh.edge_deleted(e) || self.mesh.edge_length(e) >= self.low {
                     continue;
                 }

@@ -12,6 +12,8 @@ use std::f64::consts::FRAC_PI_3;
 
 /// New faces of a flip must keep their normals within 60 degrees of both old faces' normals.
 const MIN_NORMAL_COSINE: f64 = 0.5;
+/// Minimum-angle gain (radians, about 3 degrees) that makes a valence-neutral flip worth it.
+const TIE_ANGLE_GAIN: f64 = 0.05;
 /// Safety cap on flip sweeps.
 const MAX_SWEEPS: usize = 10;
 
@@ -68,7 +70,15 @@ impl Remesher {
                 // No boundary vertex below its target: that would make an ear (a face with two
                 // boundary edges) at a vertex whose angle needs more faces.
                 let below = |i: usize| dev[i] <= 0 && self.mesh.is_boundary_vertex(q[i]);
-                if after < before
+                // Equal valence energy: flip when it clearly raises the minimum angle, which lets
+                // 5-7 dislocations glide (and annihilate) instead of freezing.
+                let tie = after == before && {
+                    let p = q.map(|v| self.mesh.pos[v as usize]);
+                    let b = min_angle(&p[0], &p[1], &p[2]).min(min_angle(&p[1], &p[0], &p[3]));
+                    let a = min_angle(&p[0], &p[3], &p[2]).min(min_angle(&p[3], &p[1], &p[2]));
+                    a > b + TIE_ANGLE_GAIN
+                };
+                if (after < before || tie)
                     && !below(0)
                     && !below(1) && self.mesh.is_flip_ok(e) && self.flip_geometry_ok(q) {
                     self.mesh.flip(e);
