@@ -151,6 +151,50 @@ fn check_options(mesh: &TriMesh, opts: &RemeshOptions, diagonal: f64, area: f64)
     Ok(())
 }
 
+/// Boundary vertices of M1 that the output keeps as nodes although they are not corners: where the
+/// M1 polyline turns by more than [`KINK_DEG`], a chord of length L passing it would deviate from the
+/// outline by up to `L/4 sin(turn)` (0.02 L at 5 degrees). Taken greedily by decreasing turning angle,
+/// each at least [`KINK_SPACING`] L (arc length) from every corner, fixed vertex and kink already kept,
+/// so no boundary edge shorter than that is forced.
+fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, locked: &[bool], l: f64) -> Vec<u32> {
+    let mut kept = Vec::new();
+    for (li, lp) in loops.iter().enumerate() {
+        let curve = &reference.loops[li];
+        let len = curve.length();
+        let mut taken: std::collections::BTreeSet<u64> = std::collections::BTreeSet::new();
+        let key = |s: f64| (s / len * 1e15) as u64;
+        for (i, &v) in lp.iter().enumerate() {
+            if locked[v as usize] {
+                taken.insert(key(curve.vertex_param(i)));
+            }
+        }
+        let mut candidates: Vec<(f64, usize)> = (0..lp.len())
+            .filter(|&i| !locked[lp[i] as usize] && curves.turning_deg[li][i] > KINK_DEG)
+            .map(|i| (curves.turning_deg[li][i], i))
+            .collect();
+        candidates.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+        let gap = KINK_SPACING * l;
+        for (_, i) in candidates {
+            let s = curve.vertex_param(i);
+            let near = |k: u64| curve.forward(k as f64 / 1e15 * len, s).min(curve.forward(s, k as f64 / 1e15 * len)) < gap;
+            let before = taken.range(..=key(s)).next_back().or_else(|| taken.iter().next_back()).copied();
+            let after = taken.range(key(s)..).next().or_else(|| taken.iter().next()).copied();
+            if before.is_some_and(near) || after.is_some_and(near) {
+                continue;
+            }
+            taken.insert(key(s));
+            kept.push(lp[i]);
+        }
+    }
+    kept.sort_unstable();
+    kept
+}
+
+/// Turning angle (degrees) above which a boundary vertex of M1 is kept as a node (see [`kinks`]).
+const KINK_DEG: f64 = 2.0;
+/// Minimum arc-length spacing between kept boundary nodes, in units of the target length.
+const KINK_SPACING: f64 = 0.52;
+
 /// The working state: the dynamic mesh M2, per-vertex boundary and lock attributes, and M1.
 pub(crate) struct Remesher {
     mesh: HalfEdgeMesh,
@@ -184,6 +228,9 @@ impl Remesher {
             locked[v as usize] = true;
         }
         let l = opts.target_length;
+        for v in kinks(loops, curves, &reference, &locked, l) {
+            locked[v as usize] = true;
+        }
         Remesher {
             mesh: HalfEdgeMesh::from_trimesh(mesh),
             locked,
