@@ -68,3 +68,195 @@ fn bars_on_every_builtin_roof() {
         assert!(r.quality.edge_length_cov <= 0.12, "{name}: CoV {}", r.quality.edge_length_cov);
     }
 }
+
+/// A unit square as two triangles.
+fn two_triangle_square() -> TriMesh {
+    TriMesh::from_flat(&[0., 0., 0., 1., 0., 0., 1., 1., 0., 0., 1., 0.], &[0, 1, 2, 0, 2, 3]).unwrap()
+}
+
+/// A disk of radius 1 as a fan of `n` thin triangles around its centre (vertex 0).
+fn fan(n: usize) -> TriMesh {
+    let mut xyz = vec![0.0, 0.0, 0.0];
+    let mut tri = vec![];
+    for i in 0..n {
+        let a = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+        xyz.extend_from_slice(&[a.cos(), a.sin(), 0.0]);
+        tri.extend_from_slice(&[0, 1 + i as u32, 1 + ((i + 1) % n) as u32]);
+    }
+    TriMesh::from_flat(&xyz, &tri).unwrap()
+}
+
+/// The unit square with 40 points along its bottom side, all joined to the top-left corner:
+/// slivers with angles down to about 1 degree.
+fn slivers() -> TriMesh {
+    let n = 40;
+    let mut xyz = vec![0.0, 1.0, 0.0, 1.0, 1.0, 0.0]; // 0 = top-left, 1 = top-right
+    for i in 0..=n {
+        xyz.extend_from_slice(&[i as f64 / n as f64, 0.0, 0.0]);
+    }
+    let mut tri = vec![];
+    for i in 0..n as u32 {
+        tri.extend_from_slice(&[0, 2 + i, 3 + i]);
+    }
+    tri.extend_from_slice(&[0, 2 + n as u32, 1]);
+    TriMesh::from_flat(&xyz, &tri).unwrap()
+}
+
+/// A 10 x 10 grid of unit cells (two triangles each), lifted onto a paraboloid, with the 2 x 2
+/// cells in the middle removed: a mesh with one hole.
+fn grid_with_hole() -> TriMesh {
+    let id = |i: u32, j: u32| j * 11 + i;
+    let mut xyz = vec![];
+    for j in 0..11 {
+        for i in 0..11 {
+            let (x, y) = (i as f64, j as f64);
+            xyz.extend_from_slice(&[x, y, 0.02 * ((x - 5.0).powi(2) + (y - 5.0).powi(2))]);
+        }
+    }
+    let mut tri = vec![];
+    for j in 0..10 {
+        for i in 0..10 {
+            if (4..6).contains(&i) && (4..6).contains(&j) {
+                continue;
+            }
+            tri.extend_from_slice(&[id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+        }
+    }
+    let mut m = TriMesh::from_flat(&xyz, &tri).unwrap();
+    m.compact(); // the hole's centre vertex is used by no face
+    m
+}
+
+#[test]
+fn adversarial_inputs_give_valid_isotropic_meshes() {
+    let cases: [(&str, TriMesh, f64); 4] = [
+        ("two-triangle square", two_triangle_square(), 0.1),
+        ("fan of 50", fan(50), 0.1),
+        ("slivers", slivers(), 0.08),
+        ("grid with a hole", grid_with_hole(), 0.5),
+    ];
+    for (what, mesh, l) in cases {
+        let (out, r) = run(&mesh, l);
+        println!(
+            "{what}: faces {} cov {:.4} min angle {:.2} boundary {:.4} L",
+            r.faces,
+            r.quality.edge_length_cov,
+            r.quality.angle_min_deg,
+            r.boundary_deviation_max / l
+        );
+        check_invariants(&mesh, &out, &r, l, what);
+        assert!(r.quality.angle_min_deg >= 25.0, "{what}: min angle {}", r.quality.angle_min_deg);
+        // Measured 0.10-0.13: inputs that need mostly splits keep seams along their old long edges;
+        // the fan's 50-gon outline pins nodes every 1.26 L.
+        assert!(r.quality.edge_length_cov <= 0.14, "{what}: CoV {}", r.quality.edge_length_cov);
+        assert!(r.boundary_deviation_max <= 0.01 * l, "{what}: boundary {}", r.boundary_deviation_max / l);
+        // Flat faces bridging the creases of the coarse curved grid measure 0.013 L there.
+        assert!(r.surface_distance_max <= 0.02 * l, "{what}: surface {}", r.surface_distance_max / l);
+        // Area is kept (planar or gently curved inputs, boundary on the original outline).
+        assert!((out.area() - mesh.area()).abs() <= 0.01 * mesh.area(), "{what}: area");
+    }
+}
+
+#[test]
+fn output_size_follows_the_target_length() {
+    let m = two_triangle_square();
+    let (_, coarse) = run(&m, 0.1);
+    let (_, fine) = run(&m, 0.05);
+    // Faces ~ area / (sqrt(3)/4 L^2): halving L gives about 4 times as many faces.
+    let ratio = fine.faces as f64 / coarse.faces as f64;
+    assert!((3.4..4.6).contains(&ratio), "ratio {ratio}");
+    let expected = 1.0 / (3f64.sqrt() / 4.0 * 0.05 * 0.05);
+    assert!((fine.faces as f64 / expected - 1.0).abs() < 0.25, "{} vs {expected}", fine.faces);
+}
+
+#[test]
+fn fixed_vertices_stay_exactly() {
+    let s = surfaces::builtin_cached("dome").unwrap();
+    let l = s.mesh.bbox().plan_diagonal() / 40.0;
+    let topo = s.mesh.topology().unwrap();
+    let boundary = topo.boundary_loops[0][7];
+    let interior = (0..s.mesh.n_vertices() as u32).find(|&v| !topo.is_boundary_vertex(v)).unwrap();
+    let mut opts = RemeshOptions::new(l);
+    opts.fixed_vertices = vec![interior, boundary];
+    let (out, r) = remesh(&s.mesh, &opts).unwrap();
+    assert_eq!(r.fixed_vertices.len(), 2);
+    assert_eq!(out.positions[r.fixed_vertices[0] as usize], s.mesh.positions[interior as usize]);
+    assert_eq!(out.positions[r.fixed_vertices[1] as usize], s.mesh.positions[boundary as usize]);
+    check_invariants(&s.mesh, &out, &r, l, "dome with fixed vertices");
+}
+
+#[test]
+fn two_runs_give_identical_bytes() {
+    let s = surfaces::builtin_cached("courtyard").unwrap();
+    let l = s.mesh.bbox().plan_diagonal() / 40.0;
+    let (a, ra) = run(&s.mesh, l);
+    let (b, rb) = run(&s.mesh, l);
+    assert_eq!(a.triangles, b.triangles);
+    let bits = |m: &TriMesh| m.positions.iter().flat_map(|p| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()]).collect::<Vec<_>>();
+    assert_eq!(bits(&a), bits(&b));
+    assert_eq!(ra.quality, rb.quality);
+}
+
+#[test]
+fn bad_input_gives_typed_errors() {
+    let m = two_triangle_square();
+    for l in [0.0, -1.0] {
+        assert!(matches!(remesh(&m, &RemeshOptions::new(l)), Err(Error::InvalidArgument { .. })), "{l}");
+    }
+    for l in [f64::NAN, f64::INFINITY] {
+        assert!(matches!(remesh(&m, &RemeshOptions::new(l)), Err(Error::NonFinite { .. })), "{l}");
+    }
+    // Larger than half the diagonal (0.707).
+    let e = remesh(&m, &RemeshOptions::new(0.8)).unwrap_err();
+    assert!(matches!(e, Error::InvalidArgument { .. }) && e.to_string().contains("diagonal"), "{e}");
+    // Too small: 1 / (0.433 * 1e-8) faces > 5 million.
+    let e = remesh(&m, &RemeshOptions::new(1e-4)).unwrap_err();
+    assert!(matches!(e, Error::TooLarge { .. }) && e.to_string().contains("target length of at least"), "{e}");
+    let mut o = RemeshOptions::new(0.1);
+    o.max_faces = 100;
+    assert!(matches!(remesh(&m, &o), Err(Error::TooLarge { .. })));
+    let mut o = RemeshOptions::new(0.1);
+    o.fixed_vertices = vec![4];
+    assert!(matches!(remesh(&m, &o), Err(Error::InvalidArgument { .. })));
+    let mut o = RemeshOptions::new(0.1);
+    o.feature_angle_deg = f64::NAN;
+    assert!(matches!(remesh(&m, &o), Err(Error::InvalidArgument { .. })));
+    o.feature_angle_deg = 200.0;
+    assert!(matches!(remesh(&m, &o), Err(Error::InvalidArgument { .. })));
+    let mut o = RemeshOptions::new(0.1);
+    o.iterations = 0;
+    assert!(matches!(remesh(&m, &o), Err(Error::InvalidArgument { .. })));
+    // Invalid meshes are rejected by validation.
+    assert!(matches!(remesh(&TriMesh::default(), &RemeshOptions::new(0.1)), Err(Error::EmptyMesh { .. })));
+    let mut bad = m.clone();
+    bad.positions[2] = Point::new(f64::NAN, 0.0, 0.0);
+    assert!(matches!(remesh(&bad, &RemeshOptions::new(0.1)), Err(Error::NonFiniteVertex { .. })));
+    let mut flipped = m.clone();
+    flipped.triangles[1] = [0, 3, 2];
+    assert!(matches!(remesh(&flipped, &RemeshOptions::new(0.1)), Err(Error::InconsistentOrientation { .. })));
+}
+
+#[test]
+fn report_serializes_in_snake_case() {
+    let (_, r) = run(&two_triangle_square(), 0.2);
+    let j = serde_json::to_value(&r).unwrap();
+    for key in [
+        "vertices",
+        "faces",
+        "edge_length_mean",
+        "edge_length_cov",
+        "edge_length_min",
+        "edge_length_max",
+        "angle_min_deg",
+        "min_angle_mean_deg",
+        "valence_interior",
+        "valence_boundary",
+        "surface_distance_max",
+        "boundary_deviation_max",
+        "iterations",
+        "seconds",
+    ] {
+        assert!(j.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(j["corners"].as_array().unwrap().len(), 4);
+}

@@ -56,7 +56,7 @@ impl Remesher {
     }
 
     /// True when vertex `v` may be collapsed into its neighbour `into` along half-edge `h` (v -> into).
-    fn may_remove(&self, v: u32, into: u32, h: u32) -> bool {
+    pub(super) fn may_remove(&self, v: u32, into: u32, h: u32) -> bool {
         if self.locked[v as usize] {
             return false;
         }

@@ -22,6 +22,7 @@
 //! boundary vertex with fewer edges than its target allows, and the link condition refuses collapses
 //! that make a face of boundary edges only.
 
+mod boundary;
 mod collapse;
 mod flip;
 mod halfedge;
@@ -209,6 +210,8 @@ pub(crate) struct Remesher {
     high: f64,
     /// Collapse threshold 4/5 L.
     low: f64,
+    /// Target edge length L.
+    target: f64,
 }
 
 impl Remesher {
@@ -239,12 +242,14 @@ impl Remesher {
             reference,
             high: 4.0 / 3.0 * l,
             low: 4.0 / 5.0 * l,
+            target: l,
         }
     }
 
     fn iterate(&mut self, relaxation_steps: u32) {
         self.split_long_edges();
         self.collapse_short_edges();
+        self.balance_boundary();
         self.equalize_valences();
         for _ in 0..relaxation_steps {
             self.relax_and_project();
