@@ -17,7 +17,7 @@ impl Remesher {
         let mut total = 0;
         for _ in 0..MAX_SWEEPS {
             let mut collapses = 0;
-            let mut candidates: Vec<(f64, u32)> = (0..self.mesh.n_edge_slots() as u32)
+            let candidates: Vec<(f64, u32)> = (0..self.mesh.n_edge_slots() as u32)
                 .filter(|&e| !self.mesh.edge_deleted(e))
                 .map(|e| (self.mesh.edge_length(e), e))
                 .filter(|&(l, _)| l < self.low)

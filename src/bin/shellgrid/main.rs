@@ -7,6 +7,7 @@ mod common;
 mod demo;
 mod surface;
 mod validate;
+mod remesh;
 // [subcommand modules]
 
 /// Structured triangular gridshells on free-form roofs.
@@ -25,6 +26,8 @@ enum Command {
     Validate(validate::Args),
     /// Run the default case study end to end and write its files (default `out/demo/`).
     Demo(demo::Args),
+    /// Remesh a roof isotropically (near-equilateral triangles of a target edge length).
+    Remesh(remesh::Args),
     // [subcommands]
 }
 
@@ -34,6 +37,7 @@ fn main() -> ExitCode {
         Command::Surface(a) => surface::run(a),
         Command::Validate(a) => validate::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Remesh(a) => remesh::run(a),
         // [dispatch]
     };
     match result {
