@@ -123,6 +123,22 @@
 #define SG_ERR_UNREFERENCED_VERTEX 29
 
 /**
+ * Default iterations: 10 (as pmp-library and the MeshLab comparison use).
+ */
+#define RemeshOptions_DEFAULT_ITERATIONS 10
+
+/**
+ * Default output size limit in faces.
+ */
+#define RemeshOptions_DEFAULT_MAX_FACES 5000000
+
+/**
+ * An immutable triangle mesh owned by the library (positions in model units, counter-clockwise
+ * triangles). Safe to read from several threads at once.
+ */
+typedef struct SgMesh SgMesh;
+
+/**
  * Summary of a valid mesh, filled by `sg_mesh_validate`.
  */
 typedef struct SgMeshInfo {
@@ -214,6 +230,119 @@ typedef struct SgBuiltinSurfaceInfo {
   double grid_length;
 } SgBuiltinSurfaceInfo;
 
+/**
+ * Parameters of `sg_remesh`; fill with `sg_remesh_params_default`, then set `target_length`.
+ */
+typedef struct SgRemeshParams {
+  /**
+   * `sizeof(SgRemeshParams)`, set by `sg_remesh_params_default`.
+   */
+  uint32_t struct_size;
+  /**
+   * Split / collapse / flip / relax / project rounds (default 10, at least 1).
+   */
+  uint32_t iterations;
+  /**
+   * Target edge length L in model units (> 0; the default 0 must be replaced).
+   */
+  double target_length;
+  /**
+   * Boundary turning angle in degrees above which a vertex is a corner, kept exactly (default 30).
+   */
+  double feature_angle_deg;
+  /**
+   * Refuse inputs whose output would exceed this many faces (default 5 000 000).
+   */
+  uint64_t max_faces;
+  /**
+   * Input vertex indices that must stay exactly (may be NULL when `n_fixed_vertices` is 0).
+   */
+  const uint32_t *fixed_vertices;
+  /**
+   * Number of entries in `fixed_vertices`.
+   */
+  size_t n_fixed_vertices;
+} SgRemeshParams;
+
+/**
+ * Quality figures of a remeshing run (the flat part of `RemeshReport`). Lengths in model units,
+ * angles in degrees.
+ */
+typedef struct SgRemeshReport {
+  /**
+   * `sizeof(SgRemeshReport)`, set by `sg_remesh_report_default`.
+   */
+  uint32_t struct_size;
+  /**
+   * Iterations run.
+   */
+  uint32_t iterations;
+  /**
+   * Output vertex count.
+   */
+  uint64_t n_vertices;
+  /**
+   * Output triangle count.
+   */
+  uint64_t n_faces;
+  /**
+   * Output unique edge count.
+   */
+  uint64_t n_edges;
+  /**
+   * Mean edge length.
+   */
+  double edge_length_mean;
+  /**
+   * Coefficient of variation of the edge lengths (standard deviation / mean).
+   */
+  double edge_length_cov;
+  /**
+   * Shortest edge.
+   */
+  double edge_length_min;
+  /**
+   * Longest edge.
+   */
+  double edge_length_max;
+  /**
+   * Smallest triangle angle.
+   */
+  double angle_min_deg;
+  /**
+   * Mean over triangles of each triangle's smallest angle.
+   */
+  double min_angle_mean_deg;
+  /**
+   * Largest triangle angle.
+   */
+  double angle_max_deg;
+  /**
+   * Largest distance from the output (vertices, edge midpoints, centroids) to the input.
+   */
+  double surface_distance_max;
+  /**
+   * Hausdorff distance between input and output boundary polylines.
+   */
+  double boundary_deviation_max;
+  /**
+   * Euler characteristic of the output (equal to the input's).
+   */
+  int64_t euler_characteristic;
+  /**
+   * Boundary loops of the output (equal to the input's).
+   */
+  uint32_t n_boundary_loops;
+  /**
+   * Corners of the input boundary kept exactly.
+   */
+  uint32_t n_corners;
+  /**
+   * Wall-clock seconds.
+   */
+  double seconds;
+} SgRemeshReport;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -296,6 +425,52 @@ int32_t sg_builtin_surface_supports(const char *name,
                                     double *xyz,
                                     size_t capacity,
                                     size_t *n_points);
+
+/**
+ * Vertex and triangle counts of `mesh`: `*n_vertices` and `*n_tri` (either may be NULL, not both).
+ */
+int32_t sg_mesh_counts(const struct SgMesh *mesh, size_t *n_vertices, size_t *n_tri);
+
+/**
+ * Copies `mesh` into caller buffers: `xyz` receives `3 * n_vertices` doubles (capacity
+ * `xyz_capacity` doubles), `tri` `3 * n_tri` 0-based indices (capacity `tri_capacity`). Both buffers
+ * are required; on `SG_ERR_BUFFER_TOO_SMALL` nothing is written (query sizes with `sg_mesh_counts`).
+ */
+int32_t sg_mesh_copy(const struct SgMesh *mesh,
+                     double *xyz,
+                     size_t xyz_capacity,
+                     uint32_t *tri,
+                     size_t tri_capacity);
+
+/**
+ * Releases a mesh handle; `sg_mesh_free(NULL)` does nothing. The handle must not be used afterwards.
+ */
+void sg_mesh_free(struct SgMesh *mesh);
+
+/**
+ * Default parameters (`target_length` = 0: set it before calling `sg_remesh`).
+ */
+struct SgRemeshParams sg_remesh_params_default(void);
+
+/**
+ * An `SgRemeshReport` with `struct_size` set and everything else zero.
+ */
+struct SgRemeshReport sg_remesh_report_default(void);
+
+/**
+ * Remeshes the roof mesh (`xyz`: `3 * n_vertices` doubles, `tri`: `3 * n_tri` indices) isotropically
+ * with `params`; on success `*out` receives a new mesh handle (free with `sg_mesh_free`) and, when
+ * `report` is not NULL, `*report` the quality figures. Errors: every `sg_mesh_validate` error,
+ * `SG_ERR_INVALID_ARGUMENT` / `SG_ERR_NON_FINITE` for bad parameters, `SG_ERR_TOO_LARGE` when the
+ * output would exceed `max_faces`, `SG_ERR_STRUCT_SIZE` for an old struct layout.
+ */
+int32_t sg_remesh(const double *xyz,
+                  size_t n_vertices,
+                  const uint32_t *tri,
+                  size_t n_tri,
+                  const struct SgRemeshParams *params,
+                  struct SgMesh **out_mesh,
+                  struct SgRemeshReport *report);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -11,6 +11,8 @@
 
 pub mod mesh;
 pub mod status;
+pub mod mesh_handle;
+pub mod remesh;
 // [ffi modules]
 
 use crate::error::Error;
