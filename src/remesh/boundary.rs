@@ -28,6 +28,7 @@ impl Remesher {
                     self.locked.push(false);
                     self.loop_of.push(l);
                     self.param.push(s);
+                    self.face_hint.push(self.face_hint[a as usize]);
                 } else if run.len() > target {
                     let mut order: Vec<u32> = run.clone();
                     order.sort_by(|&a, &b| self.len(a).total_cmp(&self.len(b)).then(a.cmp(&b)));

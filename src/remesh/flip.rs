@@ -56,6 +56,12 @@ impl Remesher {
 
     /// Valence-driven flips; returns the number of flips.
     pub(super) fn equalize_valences(&mut self) -> usize {
+        // Valences change only by the flips below, targets not at all (a flip keeps the angle sum
+        // at a vertex): both are computed once.
+        let n = self.mesh.n_vertex_slots();
+        let mut deviation: Vec<i64> = (0..n as u32)
+            .map(|v| if self.mesh.vertex_deleted(v) { 0 } else { self.mesh.valence(v) as i64 - self.target_valence(v) })
+            .collect();
         let mut total = 0;
         for _ in 0..MAX_SWEEPS {
             let mut flips = 0;
@@ -64,7 +70,7 @@ impl Remesher {
                     continue;
                 }
                 let q = self.quad(e);
-                let dev = q.map(|v| self.mesh.valence(v) as i64 - self.target_valence(v));
+                let dev = q.map(|v| deviation[v as usize]);
                 let before: i64 = dev.iter().map(|d| d * d).sum();
                 let after = (dev[0] - 1).pow(2) + (dev[1] - 1).pow(2) + (dev[2] + 1).pow(2) + (dev[3] + 1).pow(2);
                 // No boundary vertex below its target: that would make an ear (a face with two
@@ -82,6 +88,9 @@ impl Remesher {
                     && !below(0)
                     && !below(1) && self.mesh.is_flip_ok(e) && self.flip_geometry_ok(q) {
                     self.mesh.flip(e);
+                    for (i, d) in [-1, -1, 1, 1].into_iter().enumerate() {
+                        deviation[q[i] as usize] += d;
+                    }
                     flips += 1;
                 }
             }
@@ -121,8 +130,16 @@ impl Remesher {
     }
 }
 
-/// Smallest interior angle of triangle (a, b, c), radians.
+/// Smallest interior angle of triangle (a, b, c), radians (one `acos`: the smallest angle has the
+/// largest cosine).
 pub(super) fn min_angle(a: &Point, b: &Point, c: &Point) -> f64 {
     let (ab, ac, bc) = (b - a, c - a, c - b);
-    ab.angle(&ac).min((-ab).angle(&bc)).min(ac.angle(&bc))
+    let (lab, lac, lbc) = (ab.norm(), ac.norm(), bc.norm());
+    if lab == 0.0 || lac == 0.0 || lbc == 0.0 {
+        return 0.0;
+    }
+    let cos_a = ab.dot(&ac) / (lab * lac);
+    let cos_b = -ab.dot(&bc) / (lab * lbc);
+    let cos_c = ac.dot(&bc) / (lac * lbc);
+    cos_a.max(cos_b).max(cos_c).clamp(-1.0, 1.0).acos()
 }

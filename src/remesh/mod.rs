@@ -36,7 +36,7 @@ pub use quality::{mesh_quality, MeshQuality};
 pub use report::RemeshReport;
 
 use crate::error::{ensure_positive, Error, Result};
-use crate::mesh::{BoundaryCurves, Point, TriMesh, DEFAULT_FEATURE_ANGLE_DEG};
+use crate::mesh::{BoundaryCurves, Point, Topology, TriMesh, DEFAULT_FEATURE_ANGLE_DEG};
 use halfedge::{HalfEdgeMesh, INVALID};
 use project::Reference;
 use std::time::Instant;
@@ -96,7 +96,7 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
     check_options(mesh, opts, info.bbox.diagonal(), info.area)?;
     let topo = mesh.topology()?;
     let curves = BoundaryCurves::new(mesh, &topo, opts.feature_angle_deg);
-    let mut r = Remesher::new(mesh, &topo.boundary_loops, &curves, opts);
+    let mut r = Remesher::new(mesh, &topo, &curves, opts);
     for _ in 0..opts.iterations {
         r.iterate(opts.relaxation_steps);
     }
@@ -205,6 +205,8 @@ pub(crate) struct Remesher {
     loop_of: Vec<u32>,
     /// Arc-length parameter of each boundary vertex on its loop.
     param: Vec<f64>,
+    /// Face of M1 where each vertex was last projected (start of the next projection's walk).
+    face_hint: Vec<u32>,
     reference: Reference,
     /// Split threshold 4/3 L.
     high: f64,
@@ -215,9 +217,11 @@ pub(crate) struct Remesher {
 }
 
 impl Remesher {
-    fn new(mesh: &TriMesh, loops: &[Vec<u32>], curves: &BoundaryCurves, opts: &RemeshOptions) -> Self {
+    fn new(mesh: &TriMesh, topo: &Topology, curves: &BoundaryCurves, opts: &RemeshOptions) -> Self {
         let n = mesh.n_vertices();
-        let reference = Reference::new(mesh, loops);
+        let loops = &topo.boundary_loops;
+        let reference = Reference::new(mesh, topo);
+        let face_hint = (0..n as u32).map(|v| reference.face_at(v)).collect();
         let mut locked = vec![false; n];
         let mut loop_of = vec![INVALID; n];
         let mut param = vec![0.0; n];
@@ -239,6 +243,7 @@ impl Remesher {
             locked,
             loop_of,
             param,
+            face_hint,
             reference,
             high: 4.0 / 3.0 * l,
             low: 4.0 / 5.0 * l,

@@ -8,7 +8,7 @@
 //! the 1D counterpart of the feature-line handling of pmp-library's remeshing (tangential smoothing
 //! along feature edges) and of CGAL's `relax_constraints` option.
 
-use crate::mesh::{Point, TriMesh, TriangleBvh};
+use crate::mesh::{closest_point_on_triangle, Point, Topology, TriMesh, TriangleBvh};
 
 /// One boundary loop of M1 as a closed polyline with cumulative arc length.
 #[derive(Debug, Clone)]
@@ -80,25 +80,88 @@ impl LoopCurve {
     }
 }
 
+/// Walk steps of [`Reference::project_near`] before it falls back to the BVH.
+const MAX_WALK_STEPS: usize = 16;
+
 /// The reference surface M1: its triangles for closest points and its boundary loops as curves.
 #[derive(Debug, Clone)]
 pub(crate) struct Reference {
     bvh: TriangleBvh,
+    /// Faces around each M1 vertex (CSR: `star[star_start[v]..star_start[v + 1]]`).
+    star_start: Vec<u32>,
+    star: Vec<u32>,
     /// Boundary loops of M1 in [`crate::mesh::Topology::boundary_loops`] order.
     pub loops: Vec<LoopCurve>,
 }
 
 impl Reference {
-    /// The reference for `mesh` with boundary loops `loops` (vertex indices of `mesh`).
-    pub fn new(mesh: &TriMesh, loops: &[Vec<u32>]) -> Self {
-        let loops =
-            loops.iter().map(|l| LoopCurve::new(l.iter().map(|&v| mesh.positions[v as usize]).collect())).collect();
-        Reference { bvh: TriangleBvh::new(mesh), loops }
+    /// The reference for `mesh` with topology `topo`.
+    pub fn new(mesh: &TriMesh, topo: &Topology) -> Self {
+        let loops = topo
+            .boundary_loops
+            .iter()
+            .map(|l| LoopCurve::new(l.iter().map(|&v| mesh.positions[v as usize]).collect()))
+            .collect();
+        let mut star_start = Vec::with_capacity(mesh.n_vertices() + 1);
+        let mut star = Vec::with_capacity(3 * mesh.n_faces());
+        star_start.push(0);
+        for v in 0..mesh.n_vertices() as u32 {
+            star.extend_from_slice(topo.vertex_faces(v));
+            star_start.push(star.len() as u32);
+        }
+        Reference { bvh: TriangleBvh::new(mesh), star_start, star, loops }
     }
 
-    /// Closest point on M1 (the point itself for a mesh without faces, which validation excludes).
-    pub fn project(&self, p: &Point) -> Point {
-        self.bvh.closest_point(p).map_or(*p, |c| c.point)
+    /// A face of M1 at vertex `v` (a starting hint for [`Reference::project_near`]).
+    pub fn face_at(&self, v: u32) -> u32 {
+        self.star[self.star_start[v as usize] as usize]
+    }
+
+    /// Closest point on M1 to `p` found by walking from face `hint` (the face of the vertex's last
+    /// projection): each step takes the closest point over the faces around the current face's
+    /// corners; it stops when that point lies inside a face or on an edge or vertex whose faces were
+    /// all examined (a local minimum of the distance), and falls back to the BVH after
+    /// [`MAX_WALK_STEPS`]. Returns the point and its face. Vertices move by a fraction of an edge per
+    /// step, so the walk usually ends after one step, several times faster than a BVH query.
+    pub fn project_near(&self, p: &Point, hint: u32) -> (Point, u32) {
+        let mesh = self.bvh.mesh();
+        // Fast path: the orthogonal foot inside the hint face is a local minimum already.
+        let [a, b, c] = mesh.corners(hint as usize);
+        let (q, bary) = closest_point_on_triangle(p, &a, &b, &c);
+        if bary.iter().all(|&w| w > 0.0) {
+            return (q, hint);
+        }
+        let mut face = hint;
+        for _ in 0..MAX_WALK_STEPS {
+            let corners = mesh.triangles[face as usize];
+            let mut best = (f64::INFINITY, face, *p, [0.0; 3]);
+            for &c in &corners {
+                for &f in &self.star[self.star_start[c as usize] as usize..self.star_start[c as usize + 1] as usize] {
+                    let [a, b, cc] = mesh.corners(f as usize);
+                    let (q, bary) = closest_point_on_triangle(p, &a, &b, &cc);
+                    let d = (q - p).norm_squared();
+                    if d < best.0 {
+                        best = (d, f, q, bary);
+                    }
+                }
+            }
+            let (_, f, q, bary) = best;
+            // The point's support: the face's corners with non-zero barycentric weight. It is a local
+            // minimum when every face touching the support was examined, i.e. the support contains
+            // a corner of the current face (whose whole star was searched).
+            let t = mesh.triangles[f as usize];
+            let support_examined = (0..3).any(|k| bary[k] > 0.0 && corners.contains(&t[k]))
+                && (0..3).filter(|&k| bary[k] > 0.0).count() <= 2
+                || bary.iter().all(|&b| b > 0.0);
+            if support_examined {
+                return (q, f);
+            }
+            if f == face {
+                break;
+            }
+            face = f;
+        }
+        self.bvh.closest_point(p).map_or((*p, hint), |c| (c.point, c.face))
     }
 
     /// Distance from `p` to M1.

@@ -24,28 +24,31 @@ impl Remesher {
                 normal[v as usize] += c;
             }
         }
-        let updates: Vec<Option<(Point, f64)>> = (0..n as u32)
+        let updates: Vec<Option<(Point, f64, u32)>> = (0..n as u32)
             .into_par_iter()
             .map(|v| {
                 if m.vertex_deleted(v) || self.locked[v as usize] {
                     None
                 } else if self.loop_of[v as usize] != INVALID {
-                    Some(self.boundary_update(v))
+                    let (p, s) = self.boundary_update(v);
+                    Some((p, s, self.face_hint[v as usize]))
                 } else {
-                    Some((self.interior_update(v, &normal[v as usize]), 0.0))
+                    let (p, f) = self.interior_update(v, &normal[v as usize]);
+                    Some((p, 0.0, f))
                 }
             })
             .collect();
         for (v, u) in updates.into_iter().enumerate() {
-            if let Some((p, s)) = u {
+            if let Some((p, s, f)) = u {
                 self.mesh.pos[v] = p;
                 self.param[v] = s;
+                self.face_hint[v] = f;
             }
         }
     }
 
-    /// Relaxed and projected position of interior vertex `v`.
-    fn interior_update(&self, v: u32, normal: &Vector) -> Point {
+    /// Relaxed and projected position of interior vertex `v`, with its M1 face.
+    fn interior_update(&self, v: u32, normal: &Vector) -> (Point, u32) {
         let m = &self.mesh;
         let p = m.pos[v as usize];
         let mut weighted = Vector::zeros();
@@ -58,7 +61,7 @@ impl Remesher {
             area += w;
         }
         if area <= 0.0 {
-            return p;
+            return (p, self.face_hint[v as usize]);
         }
         let mut u = weighted / area - p.coords;
         let len = normal.norm();
@@ -66,7 +69,7 @@ impl Remesher {
             let nn = normal / len;
             u -= nn * nn.dot(&u);
         }
-        self.reference.project(&(p + u))
+        self.reference.project_near(&(p + u), self.face_hint[v as usize])
     }
 
     /// Relaxed position and arc-length parameter of boundary vertex `v`.

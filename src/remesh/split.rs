@@ -31,6 +31,7 @@ impl Remesher {
                 self.locked.push(false);
                 self.loop_of.push(l);
                 self.param.push(s);
+                self.face_hint.push(self.face_hint[a as usize]);
                 splits += 1;
             }
             total += splits;
