@@ -15,8 +15,8 @@ pub mod mesh;
 pub mod surfaces;
 // further pipeline stages (one module each) are declared below, in pipeline order
 // [stage modules]
-pub mod remesh;
 pub mod genome;
+pub mod remesh;
 
 pub use error::{Error, Result};
 pub use mesh::{MeshInfo, Topology, TriMesh};

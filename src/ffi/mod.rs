@@ -10,9 +10,9 @@
 #![allow(clippy::missing_safety_doc)] // every function's safety contract is documented in the header
 
 pub mod mesh;
-pub mod status;
 pub mod mesh_handle;
 pub mod remesh;
+pub mod status;
 // [ffi modules]
 
 use crate::error::Error;

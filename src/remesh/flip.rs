@@ -86,7 +86,10 @@ impl Remesher {
                 };
                 if (after < before || tie)
                     && !below(0)
-                    && !below(1) && self.mesh.is_flip_ok(e) && self.flip_geometry_ok(q) {
+                    && !below(1)
+                    && self.mesh.is_flip_ok(e)
+                    && self.flip_geometry_ok(q)
+                {
                     self.mesh.flip(e);
                     for (i, d) in [-1, -1, 1, 1].into_iter().enumerate() {
                         deviation[q[i] as usize] += d;

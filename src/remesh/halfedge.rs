@@ -114,6 +114,44 @@ impl HalfEdgeMesh {
         (TriMesh { positions, triangles }, map)
     }
 
+    /// Drops deleted vertices, edges and faces, keeping the order of the live ones; returns
+    /// `old vertex -> new` (`INVALID` for deleted vertices). Keeps the arrays dense between passes.
+    pub fn garbage_collect(&mut self) -> Vec<u32> {
+        fn live_map(deleted: &[bool]) -> Vec<u32> {
+            let mut next = 0u32;
+            deleted
+                .iter()
+                .map(|&d| {
+                    if d {
+                        INVALID
+                    } else {
+                        next += 1;
+                        next - 1
+                    }
+                })
+                .collect()
+        }
+        let vmap = live_map(&self.v_deleted);
+        let emap = live_map(&self.e_deleted);
+        let fmap = live_map(&self.f_deleted);
+        let h_new = |h: u32| if h == INVALID { INVALID } else { 2 * emap[(h >> 1) as usize] + (h & 1) };
+        let f_new = |f: u32| if f == INVALID { INVALID } else { fmap[f as usize] };
+        let keep_v: Vec<usize> = (0..self.pos.len()).filter(|&v| !self.v_deleted[v]).collect();
+        let keep_h: Vec<usize> = (0..self.h_to.len()).filter(|&h| !self.e_deleted[h >> 1]).collect();
+        let keep_f: Vec<usize> = (0..self.f_h.len()).filter(|&f| !self.f_deleted[f]).collect();
+        self.pos = keep_v.iter().map(|&v| self.pos[v]).collect();
+        self.v_out = keep_v.iter().map(|&v| h_new(self.v_out[v])).collect();
+        self.v_deleted = vec![false; keep_v.len()];
+        self.h_to = keep_h.iter().map(|&h| vmap[self.h_to[h] as usize]).collect();
+        self.h_next = keep_h.iter().map(|&h| h_new(self.h_next[h])).collect();
+        self.h_prev = keep_h.iter().map(|&h| h_new(self.h_prev[h])).collect();
+        self.h_face = keep_h.iter().map(|&h| f_new(self.h_face[h])).collect();
+        self.e_deleted = vec![false; keep_h.len() / 2];
+        self.f_h = keep_f.iter().map(|&f| h_new(self.f_h[f])).collect();
+        self.f_deleted = vec![false; keep_f.len()];
+        vmap
+    }
+
     fn new_edge(&mut self, a: u32, b: u32) -> u32 {
         let h = self.h_to.len() as u32;
         self.h_to.extend_from_slice(&[b, a]);
@@ -531,7 +569,14 @@ mod tests {
         let mut tri = vec![];
         for j in 0..2 {
             for i in 0..2 {
-                tri.extend_from_slice(&[id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+                tri.extend_from_slice(&[
+                    id(i, j),
+                    id(i + 1, j),
+                    id(i + 1, j + 1),
+                    id(i, j),
+                    id(i + 1, j + 1),
+                    id(i, j + 1),
+                ]);
             }
         }
         TriMesh::from_flat(&xyz, &tri).unwrap()
@@ -592,6 +637,14 @@ mod tests {
         // Boundary edge 0 -> 1 after that: fine topologically.
         let h = m.find_halfedge(0, 1).unwrap();
         assert!(m.is_collapse_ok(h));
+        // Garbage collection drops the removed vertex, edges and faces and keeps the same mesh.
+        let before = check(&m);
+        let map = m.garbage_collect();
+        assert_eq!(map.iter().filter(|&&v| v == INVALID).count(), 1);
+        assert_eq!(m.n_vertex_slots(), 8);
+        assert_eq!(m.n_edge_slots(), before.edges().len());
+        let after = check(&m);
+        assert_eq!(after, before);
     }
 
     #[test]

@@ -102,9 +102,16 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
     }
     r.improve_angles();
     let (out, map) = r.mesh.to_trimesh();
-    let corners: Vec<u32> = curves.corners.iter().map(|&v| map[v as usize]).collect();
-    let fixed: Vec<u32> = opts.fixed_vertices.iter().map(|&v| map[v as usize]).collect();
-    let report = report::build(mesh, &curves, &r.reference, &out, opts, corners, fixed, start)?;
+    let mut tracked: Vec<u32> = r.tracked.iter().map(|&v| map[v as usize]).collect();
+    let fixed = tracked.split_off(curves.corners.len());
+    let corners = tracked;
+    let mut hints = vec![0; out.n_vertices()];
+    for (old, &new) in map.iter().enumerate() {
+        if new != INVALID {
+            hints[new as usize] = r.face_hint[old];
+        }
+    }
+    let report = report::build(mesh, &curves, &r.reference, &out, &hints, opts, corners, fixed, start)?;
     Ok((out, report))
 }
 
@@ -177,7 +184,8 @@ fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, loc
         let gap = KINK_SPACING * l;
         for (_, i) in candidates {
             let s = curve.vertex_param(i);
-            let near = |k: u64| curve.forward(k as f64 / 1e15 * len, s).min(curve.forward(s, k as f64 / 1e15 * len)) < gap;
+            let near =
+                |k: u64| curve.forward(k as f64 / 1e15 * len, s).min(curve.forward(s, k as f64 / 1e15 * len)) < gap;
             let before = taken.range(..=key(s)).next_back().or_else(|| taken.iter().next_back()).copied();
             let after = taken.range(key(s)..).next().or_else(|| taken.iter().next()).copied();
             if before.is_some_and(near) || after.is_some_and(near) {
@@ -207,6 +215,8 @@ pub(crate) struct Remesher {
     param: Vec<f64>,
     /// Face of M1 where each vertex was last projected (start of the next projection's walk).
     face_hint: Vec<u32>,
+    /// Current indices of the input's corners, then of its fixed vertices (locked: never removed).
+    tracked: Vec<u32>,
     reference: Reference,
     /// Split threshold 4/3 L.
     high: f64,
@@ -244,6 +254,7 @@ impl Remesher {
             loop_of,
             param,
             face_hint,
+            tracked: curves.corners.iter().chain(&opts.fixed_vertices).copied().collect(),
             reference,
             high: 4.0 / 3.0 * l,
             low: 4.0 / 5.0 * l,
@@ -256,8 +267,24 @@ impl Remesher {
         self.collapse_short_edges();
         self.balance_boundary();
         self.equalize_valences();
+        self.compact();
         for _ in 0..relaxation_steps {
             self.relax_and_project();
+        }
+    }
+
+    /// Drops deleted elements (see [`HalfEdgeMesh::garbage_collect`]) and remaps the attributes.
+    fn compact(&mut self) {
+        let map = self.mesh.garbage_collect();
+        let keep = |old: &[u32]| -> Vec<u32> {
+            old.iter().zip(&map).filter(|(_, &m)| m != INVALID).map(|(&x, _)| x).collect()
+        };
+        self.loop_of = keep(&self.loop_of);
+        self.face_hint = keep(&self.face_hint);
+        self.locked = self.locked.iter().zip(&map).filter(|(_, &m)| m != INVALID).map(|(&x, _)| x).collect();
+        self.param = self.param.iter().zip(&map).filter(|(_, &m)| m != INVALID).map(|(&x, _)| x).collect();
+        for v in &mut self.tracked {
+            *v = map[*v as usize];
         }
     }
 

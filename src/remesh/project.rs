@@ -163,11 +163,6 @@ impl Reference {
         }
         self.bvh.closest_point(p).map_or((*p, hint), |c| (c.point, c.face))
     }
-
-    /// Distance from `p` to M1.
-    pub fn distance(&self, p: &Point) -> f64 {
-        self.bvh.closest_point(p).map_or(0.0, |c| c.distance_squared.sqrt())
-    }
 }
 
 #[cfg(test)]
@@ -192,6 +187,26 @@ mod tests {
         assert_eq!(c.eval(4.5), Point::new(0.5, 0., 0.));
         assert_eq!(c.eval(-0.5), Point::new(0., 0.5, 0.));
         assert_eq!(c.eval(4.0), Point::new(0., 0., 0.));
+    }
+
+    #[test]
+    fn walk_projection_matches_the_bvh_on_a_curved_roof() {
+        let s = crate::surfaces::builtin_cached("dome").unwrap();
+        let topo = s.mesh.topology().unwrap();
+        let r = Reference::new(&s.mesh, &topo);
+        let bvh = TriangleBvh::new(&s.mesh);
+        // Points above and below the surface, walked from a face a few faces away.
+        for (k, f) in (0..s.mesh.n_faces()).step_by(37).enumerate() {
+            let [a, b, c] = s.mesh.corners(f);
+            let mut p = Point::from((a.coords * 0.2 + b.coords * 0.5 + c.coords * 0.3) / 1.0);
+            p.z += if k % 2 == 0 { 0.3 } else { -0.3 };
+            p.x += 0.4;
+            let hint = r.face_at(s.mesh.triangles[f][0]);
+            let (q, face) = r.project_near(&p, hint);
+            let exact = bvh.closest_point(&p).unwrap();
+            assert!(((q - p).norm() - exact.distance_squared.sqrt()).abs() < 1e-12, "face {f}");
+            assert!(face < s.mesh.n_faces() as u32);
+        }
     }
 
     #[test]

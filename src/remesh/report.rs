@@ -47,6 +47,7 @@ pub(super) fn build(
     input_curves: &BoundaryCurves,
     reference: &Reference,
     output: &TriMesh,
+    hints: &[u32],
     opts: &RemeshOptions,
     corners: Vec<u32>,
     fixed_vertices: Vec<u32>,
@@ -55,7 +56,10 @@ pub(super) fn build(
     let topo = output.topology()?;
     let output_curves = BoundaryCurves::new(output, &topo, DEFAULT_FEATURE_ANGLE_DEG);
     let quality = mesh_quality(output);
-    let surface_distance_max = surface_samples(output).par_iter().map(|p| reference.distance(p)).reduce(|| 0.0, f64::max);
+    let surface_distance_max = surface_samples(output, hints)
+        .par_iter()
+        .map(|(p, hint)| (reference.project_near(p, *hint).0 - p).norm())
+        .reduce(|| 0.0, f64::max);
     let out_to_in = boundary_samples(output, &output_curves.loops)
         .par_iter()
         .map(|p| input_curves.project(p).map_or(0.0, |h| h.hit.distance_squared.sqrt()))
@@ -80,13 +84,15 @@ pub(super) fn build(
     })
 }
 
-/// Vertices, edge midpoints and face centroids.
-fn surface_samples(mesh: &TriMesh) -> Vec<Point> {
-    let mut s = mesh.positions.clone();
-    s.extend(mesh.edges().iter().map(|&[a, b]| nalgebra::center(&mesh.positions[a as usize], &mesh.positions[b as usize])));
-    s.extend((0..mesh.n_faces()).map(|f| {
-        let [a, b, c] = mesh.corners(f);
-        Point::from((a.coords + b.coords + c.coords) / 3.0)
+/// Vertices, edge midpoints and face centroids, each with an M1 face near it to start the projection
+/// walk from (`hints[v]`: the face where output vertex `v` was last projected).
+fn surface_samples(mesh: &TriMesh, hints: &[u32]) -> Vec<(Point, u32)> {
+    let p = &mesh.positions;
+    let mut s: Vec<(Point, u32)> = p.iter().copied().zip(hints.iter().copied()).collect();
+    s.extend(mesh.edges().iter().map(|&[a, b]| (nalgebra::center(&p[a as usize], &p[b as usize]), hints[a as usize])));
+    s.extend(mesh.triangles.iter().map(|t| {
+        let [a, b, c] = t.map(|v| p[v as usize]);
+        (Point::from((a.coords + b.coords + c.coords) / 3.0), hints[t[0] as usize])
     }));
     s
 }

@@ -5,9 +5,9 @@ use std::process::ExitCode;
 
 mod common;
 mod demo;
+mod remesh;
 mod surface;
 mod validate;
-mod remesh;
 // [subcommand modules]
 
 /// Structured triangular gridshells on free-form roofs.
