@@ -119,7 +119,14 @@ fn grid_with_hole() -> TriMesh {
             if (4..6).contains(&i) && (4..6).contains(&j) {
                 continue;
             }
-            tri.extend_from_slice(&[id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+            tri.extend_from_slice(&[
+                id(i, j),
+                id(i + 1, j),
+                id(i + 1, j + 1),
+                id(i, j),
+                id(i + 1, j + 1),
+                id(i, j + 1),
+            ]);
         }
     }
     let mut m = TriMesh::from_flat(&xyz, &tri).unwrap();
@@ -192,7 +199,9 @@ fn two_runs_give_identical_bytes() {
     let (a, ra) = run(&s.mesh, l);
     let (b, rb) = run(&s.mesh, l);
     assert_eq!(a.triangles, b.triangles);
-    let bits = |m: &TriMesh| m.positions.iter().flat_map(|p| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()]).collect::<Vec<_>>();
+    let bits = |m: &TriMesh| {
+        m.positions.iter().flat_map(|p| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()]).collect::<Vec<_>>()
+    };
     assert_eq!(bits(&a), bits(&b));
     assert_eq!(ra.quality, rb.quality);
 }
