@@ -235,6 +235,9 @@ fn bad_input_gives_typed_errors() {
     let mut o = RemeshOptions::new(0.1);
     o.iterations = 0;
     assert!(matches!(remesh(&m, &o), Err(Error::InvalidArgument { .. })));
+    let mut o = RemeshOptions::new(0.1);
+    o.relaxation_steps = 0;
+    assert!(matches!(remesh(&m, &o), Err(Error::InvalidArgument { .. })));
     // Invalid meshes are rejected by validation.
     assert!(matches!(remesh(&TriMesh::default(), &RemeshOptions::new(0.1)), Err(Error::EmptyMesh { .. })));
     let mut bad = m.clone();

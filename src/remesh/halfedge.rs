@@ -91,9 +91,9 @@ impl HalfEdgeMesh {
                 m.set_next(h, n);
             }
         }
-        for v in 0..nv {
-            if boundary_out[v] != INVALID {
-                m.v_out[v] = boundary_out[v];
+        for (out, &b) in m.v_out.iter_mut().zip(&boundary_out) {
+            if b != INVALID {
+                *out = b;
             }
         }
         m
@@ -104,9 +104,9 @@ impl HalfEdgeMesh {
     pub fn to_trimesh(&self) -> (TriMesh, Vec<u32>) {
         let mut map = vec![u32::MAX; self.pos.len()];
         let mut positions = Vec::new();
-        for v in 0..self.pos.len() {
+        for (v, m) in map.iter_mut().enumerate() {
             if !self.v_deleted[v] {
-                map[v] = positions.len() as u32;
+                *m = positions.len() as u32;
                 positions.push(self.pos[v]);
             }
         }

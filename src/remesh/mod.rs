@@ -56,7 +56,8 @@ pub struct RemeshOptions {
     pub fixed_vertices: Vec<u32>,
     /// Refuse inputs whose output would have more faces than this (default 5 000 000).
     pub max_faces: u64,
-    /// Tangential relaxation sweeps per iteration, each followed by projection (default 2).
+    /// Tangential relaxation sweeps per iteration, each followed by projection (default 1, as in
+    /// CGAL; more sweeps measured no better on the built-in roofs).
     pub relaxation_steps: u32,
 }
 
@@ -74,7 +75,7 @@ impl RemeshOptions {
             feature_angle_deg: DEFAULT_FEATURE_ANGLE_DEG,
             fixed_vertices: Vec::new(),
             max_faces: Self::DEFAULT_MAX_FACES,
-            relaxation_steps: 2,
+            relaxation_steps: 1,
         }
     }
 }
@@ -88,7 +89,8 @@ impl RemeshOptions {
 /// - any [`TriMesh::validate`] error for an invalid input;
 /// - [`Error::NonFinite`] / [`Error::InvalidArgument`] for a NaN or non-positive target length, a
 ///   target length above half the mesh's bounding-box diagonal (the mesh would collapse to a few
-///   faces), a feature angle outside [0, 180], zero iterations or a fixed vertex out of range;
+///   faces), a feature angle outside [0, 180], zero iterations or relaxation steps, or a fixed vertex
+///   out of range;
 /// - [`Error::TooLarge`] when the estimated output (area / (sqrt(3)/4 L^2) faces) exceeds `max_faces`.
 pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshReport)> {
     let start = Instant::now();
@@ -136,6 +138,12 @@ fn check_options(mesh: &TriMesh, opts: &RemeshOptions, diagonal: f64, area: f64)
     }
     if opts.iterations == 0 {
         return Err(Error::invalid("iterations", "must be at least 1 (default 10)"));
+    }
+    if opts.relaxation_steps == 0 {
+        return Err(Error::invalid(
+            "relaxation_steps",
+            "must be at least 1 (default 1): relaxation also projects the vertices onto the input",
+        ));
     }
     if let Some(&v) = opts.fixed_vertices.iter().find(|&&v| v as usize >= mesh.n_vertices()) {
         return Err(Error::invalid(
