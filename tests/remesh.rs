@@ -272,3 +272,44 @@ fn report_serializes_in_snake_case() {
     }
     assert_eq!(j["corners"].as_array().unwrap().len(), 4);
 }
+
+/// `shellgrid remesh` end to end: a file in, a file and a JSON report out, the same mesh as the
+/// library gives; `--surface`; a bad length exits with code 2 and the library's message.
+#[test]
+fn cli_remesh_writes_the_mesh_and_the_report() {
+    use std::process::Command;
+    let dir = std::env::temp_dir().join(format!("shellgrid-remesh-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("saddle.obj");
+    let output = dir.join("saddle-remeshed.obj");
+    let s = surfaces::builtin_cached("saddle").unwrap();
+    shellgrid::mesh::io::write_mesh(&input, &s.mesh).unwrap();
+    let l = 0.7;
+    let exe = env!("CARGO_BIN_EXE_shellgrid");
+    let out = Command::new(exe)
+        .args(["remesh", input.to_str().unwrap(), "--length", "0.7", "-o", output.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (written, _) = shellgrid::mesh::io::read_mesh(&output).unwrap();
+    let (expected, _) = run(&shellgrid::mesh::io::read_mesh(&input).unwrap().0, l);
+    assert_eq!(written.triangles, expected.triangles);
+    assert_eq!(report["faces"].as_u64().unwrap() as usize, written.n_faces());
+    assert_eq!(report["boundary_loops"].as_u64(), Some(1));
+    // Text report and --surface.
+    let out = Command::new(exe)
+        .args(["remesh", "--surface", "dome", "--length", "1.0", "-o", output.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("CoV"));
+    // A length larger than the mesh.
+    let out = Command::new(exe)
+        .args(["remesh", input.to_str().unwrap(), "--length", "1000", "-o", output.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("larger than half the mesh's bounding-box diagonal"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
