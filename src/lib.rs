@@ -23,10 +23,12 @@ pub mod metrics;
 pub mod optimize;
 pub mod smooth;
 pub mod surface;
+pub mod remesh;
 
 pub use error::{Error, Result};
 pub use mesh::{MeshInfo, Topology, TriMesh};
 // [stage re-exports]
+pub use remesh::{remesh, RemeshOptions, RemeshReport};
 
 /// Crate version (from Cargo.toml).
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

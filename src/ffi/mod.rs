@@ -10,6 +10,8 @@
 #![allow(clippy::missing_safety_doc)] // every function's safety contract is documented in the header
 
 pub mod mesh;
+pub mod mesh_handle;
+pub mod remesh;
 pub mod status;
 // [ffi modules]
 pub mod frame;

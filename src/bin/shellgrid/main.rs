@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 mod common;
 mod demo;
+mod remesh;
 mod surface;
 mod validate;
 // [subcommand modules]
@@ -32,6 +33,8 @@ enum Command {
     Validate(validate::Args),
     /// Run the default case study end to end and write its files (default `out/demo/`).
     Demo(demo::Args),
+    /// Remesh a roof isotropically (near-equilateral triangles of a target edge length).
+    Remesh(remesh::Args),
     // [subcommands]
     /// List a problem's genes, objectives and constraints (JSON), for external optimisers.
     Genes(genes::Args),
@@ -50,6 +53,7 @@ fn main() -> ExitCode {
         Command::Surface(a) => surface::run(a),
         Command::Validate(a) => validate::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Remesh(a) => remesh::run(a),
         // [dispatch]
         Command::Genes(a) => genes::run(a),
         Command::Evaluate(a) => evaluate::run(a),

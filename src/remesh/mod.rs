@@ -1,0 +1,311 @@
+//! Isotropic remeshing (step 1 of the method: M1 -> M2): a mesh with near-uniform edge length on the
+//! same surface, with the same outline, holes and corners.
+//!
+//! Follows Botsch & Kobbelt, *A remeshing approach to multiresolution modeling* (SGP 2004), as
+//! pmp-library's `uniform_remeshing` and CGAL's `isotropic_remeshing` implement it. Each iteration:
+//! 1. split edges longer than 4/3 L at their midpoint ([`split`]),
+//! 2. collapse edges shorter than 4/5 L unless that creates an edge longer than 4/3 L, folds a face or
+//!    breaks the link condition ([`collapse`]),
+//! 3. flip edges that bring vertex valences closer to their targets: 6 inside, and on the boundary
+//!    one more than the number of 60-degree wedges in the vertex's interior angle (4 on a straight
+//!    boundary, 2 at a sharp corner) ([`flip`]),
+//! 4. tangential relaxation: area-weighted centroid, tangential component only ([`relax`]),
+//! 5. projection onto M1 ([`project`]).
+//!
+//! Boundary vertices move only along the boundary polyline of their own loop of M1 (an arc-length
+//! parameter, [`project`]); boundary edges are split and collapsed too, so the boundary gets the same
+//! spacing. Corners (boundary turning angle above `feature_angle_deg`) and `fixed_vertices` are
+//! locked: never moved, never collapsed away. A final pass flips edges whose flip raises the smaller
+//! of the two triangles' minimum angles (caps and needles left by the valence flips).
+//!
+//! Ears (a face with two boundary edges at a non-corner vertex) are avoided: a flip never leaves a
+//! boundary vertex with fewer edges than its target allows, and the link condition refuses collapses
+//! that make a face of boundary edges only.
+
+mod boundary;
+mod collapse;
+mod flip;
+mod halfedge;
+mod project;
+pub mod quality;
+mod relax;
+mod report;
+mod split;
+
+pub use quality::{mesh_quality, MeshQuality};
+pub use report::RemeshReport;
+
+use crate::error::{ensure_positive, Error, Result};
+use crate::mesh::{BoundaryCurves, Point, Topology, TriMesh, DEFAULT_FEATURE_ANGLE_DEG};
+use halfedge::{HalfEdgeMesh, INVALID};
+use project::Reference;
+use std::time::Instant;
+
+/// Options of [`remesh`]. Build with [`RemeshOptions::new`] (the target length has no sensible
+/// default: it depends on the model's units and the grid wanted).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RemeshOptions {
+    /// Target edge length L, model units (> 0).
+    pub target_length: f64,
+    /// Number of split / collapse / flip / relax / project rounds (default 10).
+    pub iterations: u32,
+    /// Boundary vertices of M1 whose polyline turns by more than this angle (degrees, in [0, 180])
+    /// are corners: kept exactly (default 30).
+    pub feature_angle_deg: f64,
+    /// Indices of input vertices that must stay exactly where they are (e.g. support points).
+    pub fixed_vertices: Vec<u32>,
+    /// Refuse inputs whose output would have more faces than this (default 5 000 000).
+    pub max_faces: u64,
+    /// Tangential relaxation sweeps per iteration, each followed by projection (default 1, as in
+    /// CGAL; more sweeps measured no better on the built-in roofs).
+    pub relaxation_steps: u32,
+}
+
+impl RemeshOptions {
+    /// Default iterations: 10 (as pmp-library and the MeshLab comparison use).
+    pub const DEFAULT_ITERATIONS: u32 = 10;
+    /// Default output size limit in faces.
+    pub const DEFAULT_MAX_FACES: u64 = 5_000_000;
+
+    /// Options with target edge length `target_length` (model units) and every other field default.
+    pub fn new(target_length: f64) -> Self {
+        RemeshOptions {
+            target_length,
+            iterations: Self::DEFAULT_ITERATIONS,
+            feature_angle_deg: DEFAULT_FEATURE_ANGLE_DEG,
+            fixed_vertices: Vec::new(),
+            max_faces: Self::DEFAULT_MAX_FACES,
+            relaxation_steps: 1,
+        }
+    }
+}
+
+/// Remeshes `mesh` (M1) into an isotropic mesh M2 with edges close to `opts.target_length`.
+///
+/// The output lies on M1, keeps its outline, holes, corners and fixed vertices (exact positions), and
+/// has the same Euler characteristic and boundary-loop count. The report holds the quality figures.
+///
+/// # Errors
+/// - any [`TriMesh::validate`] error for an invalid input;
+/// - [`Error::NonFinite`] / [`Error::InvalidArgument`] for a NaN or non-positive target length, a
+///   target length above half the mesh's bounding-box diagonal (the mesh would collapse to a few
+///   faces), a feature angle outside [0, 180], zero iterations or relaxation steps, or a fixed vertex
+///   out of range;
+/// - [`Error::TooLarge`] when the estimated output (area / (sqrt(3)/4 L^2) faces) exceeds `max_faces`.
+pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshReport)> {
+    let start = Instant::now();
+    let info = mesh.validate()?;
+    check_options(mesh, opts, info.bbox.diagonal(), info.area)?;
+    let topo = mesh.topology()?;
+    let curves = BoundaryCurves::new(mesh, &topo, opts.feature_angle_deg);
+    let mut r = Remesher::new(mesh, &topo, &curves, opts);
+    for _ in 0..opts.iterations {
+        r.iterate(opts.relaxation_steps);
+    }
+    r.improve_angles();
+    let (out, map) = r.mesh.to_trimesh();
+    let mut tracked: Vec<u32> = r.tracked.iter().map(|&v| map[v as usize]).collect();
+    let fixed = tracked.split_off(curves.corners.len());
+    let corners = tracked;
+    let mut hints = vec![0; out.n_vertices()];
+    for (old, &new) in map.iter().enumerate() {
+        if new != INVALID {
+            hints[new as usize] = r.face_hint[old];
+        }
+    }
+    let report = report::build(mesh, &curves, &r.reference, &out, &hints, opts, corners, fixed, start)?;
+    Ok((out, report))
+}
+
+fn check_options(mesh: &TriMesh, opts: &RemeshOptions, diagonal: f64, area: f64) -> Result<()> {
+    let l = ensure_positive("target_length", opts.target_length)?;
+    if l > 0.5 * diagonal {
+        return Err(Error::invalid(
+            "target_length",
+            format!(
+                "{l} is larger than half the mesh's bounding-box diagonal ({:.6}): the mesh would shrink to a \
+                 handful of faces; use a length of about diagonal / 40 = {:.6} (model units)",
+                0.5 * diagonal,
+                diagonal / 40.0
+            ),
+        ));
+    }
+    if !(0.0..=180.0).contains(&opts.feature_angle_deg) {
+        return Err(Error::invalid(
+            "feature_angle_deg",
+            format!("{} is outside [0, 180] degrees; the default is 30", opts.feature_angle_deg),
+        ));
+    }
+    if opts.iterations == 0 {
+        return Err(Error::invalid("iterations", "must be at least 1 (default 10)"));
+    }
+    if opts.relaxation_steps == 0 {
+        return Err(Error::invalid(
+            "relaxation_steps",
+            "must be at least 1 (default 1): relaxation also projects the vertices onto the input",
+        ));
+    }
+    if let Some(&v) = opts.fixed_vertices.iter().find(|&&v| v as usize >= mesh.n_vertices()) {
+        return Err(Error::invalid(
+            "fixed_vertices",
+            format!("vertex {v} does not exist: the input has {} vertices (0-based indices)", mesh.n_vertices()),
+        ));
+    }
+    let estimated = area / (3f64.sqrt() / 4.0 * l * l);
+    if estimated > opts.max_faces as f64 {
+        let min_l = (area / (3f64.sqrt() / 4.0 * opts.max_faces as f64)).sqrt();
+        return Err(Error::TooLarge {
+            what: "remeshed faces".into(),
+            estimated: estimated.min(usize::MAX as f64) as usize,
+            limit: opts.max_faces.min(usize::MAX as u64) as usize,
+            hint: format!(
+                "surface area {area:.6} at target length {l} needs that many triangles; use a target length of \
+                 at least {min_l:.6} or raise max_faces"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Boundary vertices of M1 that the output keeps as nodes although they are not corners: where the
+/// M1 polyline turns by more than [`KINK_DEG`], a chord of length L passing it would deviate from the
+/// outline by up to `L/4 sin(turn)` (0.02 L at 5 degrees). Taken greedily by decreasing turning angle,
+/// each at least [`KINK_SPACING`] L (arc length) from every corner, fixed vertex and kink already kept,
+/// so no boundary edge shorter than that is forced.
+fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, locked: &[bool], l: f64) -> Vec<u32> {
+    let mut kept = Vec::new();
+    for (li, lp) in loops.iter().enumerate() {
+        let curve = &reference.loops[li];
+        let len = curve.length();
+        let mut taken: std::collections::BTreeSet<u64> = std::collections::BTreeSet::new();
+        let key = |s: f64| (s / len * 1e15) as u64;
+        for (i, &v) in lp.iter().enumerate() {
+            if locked[v as usize] {
+                taken.insert(key(curve.vertex_param(i)));
+            }
+        }
+        let mut candidates: Vec<(f64, usize)> = (0..lp.len())
+            .filter(|&i| !locked[lp[i] as usize] && curves.turning_deg[li][i] > KINK_DEG)
+            .map(|i| (curves.turning_deg[li][i], i))
+            .collect();
+        candidates.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+        let gap = KINK_SPACING * l;
+        for (_, i) in candidates {
+            let s = curve.vertex_param(i);
+            let near =
+                |k: u64| curve.forward(k as f64 / 1e15 * len, s).min(curve.forward(s, k as f64 / 1e15 * len)) < gap;
+            let before = taken.range(..=key(s)).next_back().or_else(|| taken.iter().next_back()).copied();
+            let after = taken.range(key(s)..).next().or_else(|| taken.iter().next()).copied();
+            if before.is_some_and(near) || after.is_some_and(near) {
+                continue;
+            }
+            taken.insert(key(s));
+            kept.push(lp[i]);
+        }
+    }
+    kept.sort_unstable();
+    kept
+}
+
+/// Turning angle (degrees) above which a boundary vertex of M1 is kept as a node (see [`kinks`]).
+const KINK_DEG: f64 = 2.0;
+/// Minimum arc-length spacing between kept boundary nodes, in units of the target length.
+const KINK_SPACING: f64 = 0.52;
+
+/// The working state: the dynamic mesh M2, per-vertex boundary and lock attributes, and M1.
+pub(crate) struct Remesher {
+    mesh: HalfEdgeMesh,
+    /// Locked vertices (corners, fixed vertices) never move and are never removed.
+    locked: Vec<bool>,
+    /// Boundary loop of each boundary vertex (`INVALID` inside).
+    loop_of: Vec<u32>,
+    /// Arc-length parameter of each boundary vertex on its loop.
+    param: Vec<f64>,
+    /// Face of M1 where each vertex was last projected (start of the next projection's walk).
+    face_hint: Vec<u32>,
+    /// Current indices of the input's corners, then of its fixed vertices (locked: never removed).
+    tracked: Vec<u32>,
+    reference: Reference,
+    /// Split threshold 4/3 L.
+    high: f64,
+    /// Collapse threshold 4/5 L.
+    low: f64,
+    /// Target edge length L.
+    target: f64,
+}
+
+impl Remesher {
+    fn new(mesh: &TriMesh, topo: &Topology, curves: &BoundaryCurves, opts: &RemeshOptions) -> Self {
+        let n = mesh.n_vertices();
+        let loops = &topo.boundary_loops;
+        let reference = Reference::new(mesh, topo);
+        let face_hint = (0..n as u32).map(|v| reference.face_at(v)).collect();
+        let mut locked = vec![false; n];
+        let mut loop_of = vec![INVALID; n];
+        let mut param = vec![0.0; n];
+        for (l, lp) in loops.iter().enumerate() {
+            for (i, &v) in lp.iter().enumerate() {
+                loop_of[v as usize] = l as u32;
+                param[v as usize] = reference.loops[l].vertex_param(i);
+            }
+        }
+        for &v in curves.corners.iter().chain(&opts.fixed_vertices) {
+            locked[v as usize] = true;
+        }
+        let l = opts.target_length;
+        for v in kinks(loops, curves, &reference, &locked, l) {
+            locked[v as usize] = true;
+        }
+        Remesher {
+            mesh: HalfEdgeMesh::from_trimesh(mesh),
+            locked,
+            loop_of,
+            param,
+            face_hint,
+            tracked: curves.corners.iter().chain(&opts.fixed_vertices).copied().collect(),
+            reference,
+            high: 4.0 / 3.0 * l,
+            low: 4.0 / 5.0 * l,
+            target: l,
+        }
+    }
+
+    fn iterate(&mut self, relaxation_steps: u32) {
+        self.split_long_edges();
+        self.collapse_short_edges();
+        self.balance_boundary();
+        self.equalize_valences();
+        self.compact();
+        for _ in 0..relaxation_steps {
+            self.relax_and_project();
+        }
+    }
+
+    /// Drops deleted elements (see [`HalfEdgeMesh::garbage_collect`]) and remaps the attributes.
+    fn compact(&mut self) {
+        let map = self.mesh.garbage_collect();
+        let keep = |old: &[u32]| -> Vec<u32> {
+            old.iter().zip(&map).filter(|(_, &m)| m != INVALID).map(|(&x, _)| x).collect()
+        };
+        self.loop_of = keep(&self.loop_of);
+        self.face_hint = keep(&self.face_hint);
+        self.locked = self.locked.iter().zip(&map).filter(|(_, &m)| m != INVALID).map(|(&x, _)| x).collect();
+        self.param = self.param.iter().zip(&map).filter(|(_, &m)| m != INVALID).map(|(&x, _)| x).collect();
+        for v in &mut self.tracked {
+            *v = map[*v as usize];
+        }
+    }
+
+    /// Where a split of edge (a, b) puts its new vertex, with its loop and boundary parameter:
+    /// the midpoint, or for a boundary edge the midpoint along the M1 boundary arc between a and b.
+    fn split_point(&self, a: u32, b: u32, boundary: bool) -> (Point, u32, f64) {
+        if boundary {
+            let l = self.loop_of[a as usize];
+            let curve = &self.reference.loops[l as usize];
+            let s = curve.mid(self.param[a as usize], self.param[b as usize]);
+            (curve.eval(s), l, s)
+        } else {
+            (nalgebra::center(&self.mesh.pos[a as usize], &self.mesh.pos[b as usize]), INVALID, 0.0)
+        }
+    }
+}
