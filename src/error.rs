@@ -161,6 +161,42 @@ pub enum Error {
     },
     // ---- remesh --------------------------------------------------------------------------------
     // ---- flatten -------------------------------------------------------------------------------
+    /// Plan-mode flattening of a surface that is not a height field.
+    #[error("the surface is not a height field{}: plan mode projects vertically and would fold; use the isometric mode (CLI: `--mode isometric`)", match .face { Some(f) => format!(" (face {f} faces down or sideways in plan)"), None => " (its plan outline overlaps itself)".to_string() })]
+    NotHeightField {
+        /// A face whose plan projection is flipped or degenerate, if any (else the outline overlaps).
+        face: Option<usize>,
+    },
+    /// The flattening stretches the surface more than the configured limit.
+    #[error("the surface is too curved to flatten: edge-length rms error {:.2} % exceeds the limit {:.2} %; split the surface into flatter patches or raise `max_rms_length_error`", 100.0 * .rms_length_error, 100.0 * .limit)]
+    TooDistorted {
+        /// Measured edge-length rms error (dimensionless).
+        rms_length_error: f64,
+        /// The configured limit `max_rms_length_error`.
+        limit: f64,
+    },
+    /// A uv map folds: flipped faces or an overlapping boundary.
+    #[error("the uv map folds: {flipped} flipped faces{}, {overlaps} boundary overlaps; flatten the mesh with `flatten` instead of supplying uv coordinates", match .first_face { Some(f) => format!(" (first: face {f})"), None => String::new() })]
+    FlattenFolded {
+        /// Number of flipped (or zero-area) faces.
+        flipped: usize,
+        /// Number of intersecting boundary segment pairs.
+        overlaps: usize,
+        /// The first flipped face, if any.
+        first_face: Option<u32>,
+    },
+    /// The mesh's normals point down, so the flattening would be a mirror image of the plan.
+    #[error("the mesh normals point down (projected area {projected_area}): flattening would mirror the plan; call `TriMesh::orient()` (CLI: `--orient`) first")]
+    FlattenNormalsDown {
+        /// Signed plan area of the mesh (sum of face areas projected on XY), model units squared.
+        projected_area: f64,
+    },
+    /// A flattening linear system could not be solved (numerically degenerate faces).
+    #[error("flattening failed: {reason}")]
+    FlattenFailed {
+        /// What failed and what to do.
+        reason: String,
+    },
     // ---- lattice / grid / smooth ---------------------------------------------------------------
     // ---- frame ---------------------------------------------------------------------------------
     // ---- genome / optimize ---------------------------------------------------------------------
@@ -193,6 +229,12 @@ impl Error {
             Error::ClosedSurface => SG_ERR_CLOSED_SURFACE,
             Error::MultipleComponents { .. } => SG_ERR_MULTIPLE_COMPONENTS,
             Error::UnreferencedVertex { .. } => SG_ERR_UNREFERENCED_VERTEX,
+            // flatten
+            Error::NotHeightField { .. } => SG_ERR_NOT_HEIGHT_FIELD,
+            Error::TooDistorted { .. } => SG_ERR_TOO_DISTORTED,
+            Error::FlattenFolded { .. } => SG_ERR_FLATTEN_FOLDED,
+            Error::FlattenNormalsDown { .. } => SG_ERR_NORMALS_DOWN,
+            Error::FlattenFailed { .. } => SG_ERR_FLATTEN_FAILED,
         }
     }
 }

@@ -14,9 +14,11 @@ pub mod ffi;
 pub mod mesh;
 pub mod surfaces;
 // further pipeline stages (one module each) are declared below, in pipeline order
+pub mod flatten;
 // [stage modules]
 
 pub use error::{Error, Result};
+pub use flatten::{flatten, FlattenMode, FlattenOptions, FlattenReport, Flattening, Location};
 pub use mesh::{MeshInfo, Topology, TriMesh};
 // [stage re-exports]
 

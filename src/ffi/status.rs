@@ -50,6 +50,16 @@ pub const SG_ERR_UNREFERENCED_VERTEX: i32 = 29;
 
 // ---- remesh (50-69) ----
 // ---- flatten (70-89) ----
+/// Plan-mode flattening of a surface that is not a height field.
+pub const SG_ERR_NOT_HEIGHT_FIELD: i32 = 70;
+/// The flattening's edge-length rms error exceeds `max_rms_length_error`.
+pub const SG_ERR_TOO_DISTORTED: i32 = 71;
+/// A supplied uv map folds (flipped faces or overlapping boundary).
+pub const SG_ERR_FLATTEN_FOLDED: i32 = 72;
+/// The mesh normals point down; orient it first.
+pub const SG_ERR_NORMALS_DOWN: i32 = 73;
+/// A flattening linear system could not be solved (degenerate faces).
+pub const SG_ERR_FLATTEN_FAILED: i32 = 74;
 // ---- grid (90-109) ----
 // ---- frame (110-129) ----
 // ---- genome / optimize (130-149) ----
@@ -79,6 +89,12 @@ pub fn name(code: i32) -> &'static str {
         SG_ERR_CLOSED_SURFACE => "SG_ERR_CLOSED_SURFACE\0",
         SG_ERR_MULTIPLE_COMPONENTS => "SG_ERR_MULTIPLE_COMPONENTS\0",
         SG_ERR_UNREFERENCED_VERTEX => "SG_ERR_UNREFERENCED_VERTEX\0",
+        // flatten
+        SG_ERR_NOT_HEIGHT_FIELD => "SG_ERR_NOT_HEIGHT_FIELD\0",
+        SG_ERR_TOO_DISTORTED => "SG_ERR_TOO_DISTORTED\0",
+        SG_ERR_FLATTEN_FOLDED => "SG_ERR_FLATTEN_FOLDED\0",
+        SG_ERR_NORMALS_DOWN => "SG_ERR_NORMALS_DOWN\0",
+        SG_ERR_FLATTEN_FAILED => "SG_ERR_FLATTEN_FAILED\0",
         // [status names]
         _ => "SG_UNKNOWN_STATUS\0",
     }
