@@ -90,9 +90,8 @@ impl<'a> Arap<'a> {
         rhs.clear();
         rhs.resize(2 * n, 0.0);
         for ((t, e), &(c, s)) in self.triangles.iter().zip(self.elements).zip(rotations) {
-            for i in 0..3 {
-                let g = e.grad[i];
-                let v = t[i] as usize;
+            for (&v, g) in t.iter().zip(&e.grad) {
+                let v = v as usize;
                 rhs[v] += e.area * (g[0] * c - g[1] * s);
                 rhs[n + v] += e.area * (g[0] * s + g[1] * c);
             }
