@@ -165,3 +165,43 @@ fn local_step(uv: &[[f64; 2]], triangles: &[[u32; 3]], elements: &[Element], rot
     }
     energy
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::flatten::frames::elements;
+    use crate::flatten::injectivity::{boundary_overlaps, flipped_faces};
+    use crate::flatten::tutte::tutte_embedding;
+    use crate::surfaces::builtin_cached;
+
+    #[test]
+    fn flat_mesh_is_a_fixed_point_and_bounded_arap_stays_injective() {
+        let mesh = &builtin_cached("courtyard").unwrap().mesh;
+        let topo = mesh.topology().unwrap();
+        let el = elements(mesh);
+        let stop = StopRule { max_iterations: 40, relative_tolerance: 0.0 };
+        // A planar copy: ARAP keeps it exactly (zero energy, no motion).
+        let flat = crate::mesh::TriMesh::new(
+            mesh.positions.iter().map(|p| crate::mesh::Point::new(p.x, p.y, 0.0)).collect(),
+            mesh.triangles.clone(),
+        );
+        let flat_el = elements(&flat);
+        let mut arap = Arap::new(flat.n_vertices(), &flat.triangles, &flat_el).unwrap();
+        let start: Vec<[f64; 2]> = flat.positions.iter().map(|p| [p.x, p.y]).collect();
+        let mut uv = start.clone();
+        arap.solve(&mut uv, stop);
+        let moved = uv.iter().zip(&start).map(|(a, b)| (a[0] - b[0]).hypot(a[1] - b[1])).fold(0.0, f64::max);
+        assert!(moved < 1e-9, "moved {moved}");
+        assert!(Arap::energy_of(&uv, &flat.triangles, &flat_el) < 1e-20);
+        // Bounded iterations from Tutte: injective at the end and lower energy than the start.
+        let outer = crate::flatten::flattening::outer_loop_3d(mesh, &topo.boundary_loops);
+        let tutte = tutte_embedding(mesh, &topo.edges, &topo.boundary_loops, outer).unwrap();
+        let mut arap = Arap::new(mesh.n_vertices(), &mesh.triangles, &el).unwrap();
+        let mut uv = tutte.clone();
+        let iterations = arap.solve_bounded(&mut uv, stop, &topo.boundary_loops);
+        assert!(iterations > 0);
+        assert!(flipped_faces(&uv, &mesh.triangles).is_empty());
+        assert_eq!(boundary_overlaps(&uv, &topo.boundary_loops), 0);
+        assert!(Arap::energy_of(&uv, &mesh.triangles, &el) < 0.5 * Arap::energy_of(&tutte, &mesh.triangles, &el));
+    }
+}

@@ -84,3 +84,36 @@ pub(crate) fn tutte_embedding(
     uv.truncate(nv);
     Ok(uv)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::flatten::injectivity::{boundary_overlaps, flipped_faces};
+    use crate::surfaces::builtin_cached;
+
+    #[test]
+    fn embeds_a_roof_with_a_hole_without_folds() {
+        let mesh = &builtin_cached("courtyard").unwrap().mesh;
+        let topo = mesh.topology().unwrap();
+        let outer = crate::flatten::flattening::outer_loop_3d(mesh, &topo.boundary_loops);
+        let uv = tutte_embedding(mesh, &topo.edges, &topo.boundary_loops, outer).unwrap();
+        assert_eq!(uv.len(), mesh.n_vertices(), "fan vertices are dropped");
+        assert!(flipped_faces(&uv, &mesh.triangles).is_empty());
+        assert_eq!(boundary_overlaps(&uv, &topo.boundary_loops), 0);
+        // The outer loop lies on a circle of the 3D perimeter.
+        let lp = &topo.boundary_loops[outer];
+        let perimeter: f64 = (0..lp.len())
+            .map(|i| (mesh.positions[lp[(i + 1) % lp.len()] as usize] - mesh.positions[lp[i] as usize]).norm())
+            .sum();
+        for &v in lp {
+            let r = uv[v as usize][0].hypot(uv[v as usize][1]);
+            assert!((r - perimeter / std::f64::consts::TAU).abs() < 1e-9 * perimeter);
+        }
+        // Interior vertices are the average of their neighbours (hole vertices include the fan).
+        let v = (0..mesh.n_vertices() as u32).find(|&v| !topo.is_boundary_vertex(v)).unwrap();
+        let nb = topo.neighbors(v);
+        let avg = nb.iter().fold([0.0; 2], |a, &w| [a[0] + uv[w as usize][0], a[1] + uv[w as usize][1]]);
+        let avg = [avg[0] / nb.len() as f64, avg[1] / nb.len() as f64];
+        assert!((avg[0] - uv[v as usize][0]).hypot(avg[1] - uv[v as usize][1]) < 1e-9 * perimeter);
+    }
+}
