@@ -13,6 +13,41 @@
 #define SG_ABI_VERSION 1
 
 /**
+ * `SgFlattenParams.mode`: as-rigid-as-possible (default).
+ */
+#define SG_FLATTEN_MODE_ISOMETRIC 0
+
+/**
+ * `SgFlattenParams.mode`: vertical projection onto XY (height fields only).
+ */
+#define SG_FLATTEN_MODE_PLAN 1
+
+/**
+ * `SgFlattenReport.method`: the plan projection.
+ */
+#define SG_FLATTEN_METHOD_PLAN_PROJECTION 0
+
+/**
+ * `SgFlattenReport.method`: plain ARAP, verified injective.
+ */
+#define SG_FLATTEN_METHOD_ARAP 1
+
+/**
+ * `SgFlattenReport.method`: the injective fallback (bounded ARAP from an embedding).
+ */
+#define SG_FLATTEN_METHOD_BOUNDED_ARAP 2
+
+/**
+ * `SgFlattenReport.start`: iterations started from the plan projection.
+ */
+#define SG_FLATTEN_START_PLAN_PROJECTION 0
+
+/**
+ * `SgFlattenReport.start`: iterations started from Tutte's embedding.
+ */
+#define SG_FLATTEN_START_TUTTE 1
+
+/**
  * Success.
  */
 #define SG_OK 0
@@ -121,6 +156,140 @@
  * A vertex is used by no face.
  */
 #define SG_ERR_UNREFERENCED_VERTEX 29
+
+/**
+ * Plan-mode flattening of a surface that is not a height field.
+ */
+#define SG_ERR_NOT_HEIGHT_FIELD 70
+
+/**
+ * The flattening's edge-length rms error exceeds `max_rms_length_error`.
+ */
+#define SG_ERR_TOO_DISTORTED 71
+
+/**
+ * A supplied uv map folds (flipped faces or overlapping boundary).
+ */
+#define SG_ERR_FLATTEN_FOLDED 72
+
+/**
+ * The mesh normals point down; orient it first.
+ */
+#define SG_ERR_NORMALS_DOWN 73
+
+/**
+ * A flattening linear system could not be solved (degenerate faces).
+ */
+#define SG_ERR_FLATTEN_FAILED 74
+
+/**
+ * Flattening parameters (see `FlattenOptions`); fill with `sg_flatten_params_default`.
+ */
+typedef struct SgFlattenParams {
+  /**
+   * Set to `sizeof(SgFlattenParams)` (done by `sg_flatten_params_default`).
+   */
+  uint32_t struct_size;
+  /**
+   * `SG_FLATTEN_MODE_ISOMETRIC` (default) or `SG_FLATTEN_MODE_PLAN`.
+   */
+  int32_t mode;
+  /**
+   * Maximum ARAP iterations (default 100).
+   */
+  uint64_t max_iterations;
+  /**
+   * Stop when an iteration lowers the energy by less than this fraction (default 1e-6).
+   */
+  double relative_tolerance;
+  /**
+   * Edge-length rms error above which the report counts a warning (default 0.05 = 5 %).
+   */
+  double warn_rms_length_error;
+  /**
+   * Edge-length rms error above which `sg_flatten` fails with `SG_ERR_TOO_DISTORTED` (default 0.25).
+   */
+  double max_rms_length_error;
+} SgFlattenParams;
+
+/**
+ * The flattening report as a flat struct (see `FlattenReport`); fill with
+ * `sg_flatten_report_default` before passing it.
+ */
+typedef struct SgFlattenReport {
+  /**
+   * Set to `sizeof(SgFlattenReport)`.
+   */
+  uint32_t struct_size;
+  /**
+   * `SG_FLATTEN_METHOD_*`: the method that produced the uv.
+   */
+  int32_t method;
+  /**
+   * `SG_FLATTEN_START_*`: where the iterations started.
+   */
+  int32_t start;
+  /**
+   * 1 when plain ARAP folded and the injective fallback ran, else 0.
+   */
+  int32_t fallback_used;
+  /**
+   * Flipped faces (0 on success).
+   */
+  uint64_t flipped_triangles;
+  /**
+   * Intersecting boundary segment pairs (0 on success).
+   */
+  uint64_t boundary_overlaps;
+  /**
+   * ARAP iterations of the method that produced the result.
+   */
+  uint64_t iterations;
+  /**
+   * Number of warnings (e.g. distortion above the warning level; messages in the JSON report).
+   */
+  uint64_t n_warnings;
+  /**
+   * Smallest edge-length ratio 2D / 3D.
+   */
+  double edge_ratio_min;
+  /**
+   * Largest edge-length ratio 2D / 3D.
+   */
+  double edge_ratio_max;
+  /**
+   * Edge-length rms relative error (0.01 = 1 %).
+   */
+  double edge_length_rms_error;
+  /**
+   * Largest `|A2/A3 - 1|`.
+   */
+  double area_distortion_max;
+  /**
+   * Area-weighted mean `|A2/A3 - 1|`.
+   */
+  double area_distortion_mean;
+  /**
+   * Largest `sigma1 / sigma2`.
+   */
+  double angle_distortion_max;
+  /**
+   * Area-weighted mean `sigma1 / sigma2`.
+   */
+  double angle_distortion_mean;
+  /**
+   * Normalised ARAP energy.
+   */
+  double arap_energy;
+  /**
+   * Rotation applied to align with the plan, degrees.
+   */
+  double alignment_rotation_deg;
+  /**
+   * Wall-clock seconds.
+   */
+  double seconds;
+} SgFlattenReport;
 
 /**
  * Summary of a valid mesh, filled by `sg_mesh_validate`.
@@ -238,6 +407,36 @@ const char *sg_last_error_message(void);
  * The symbolic name of a status code, e.g. "SG_ERR_NULL_POINTER" (static string, never NULL).
  */
 const char *sg_status_name(int32_t status);
+
+/**
+ * The default flattening parameters, `struct_size` set.
+ */
+struct SgFlattenParams sg_flatten_params_default(void);
+
+/**
+ * An `SgFlattenReport` with `struct_size` set and everything else zero.
+ */
+struct SgFlattenReport sg_flatten_report_default(void);
+
+/**
+ * Flattens a disk-like mesh (holes allowed, normals up) without folds.
+ *
+ * `xyz` holds `3 * n_vertices` doubles, `tri` `3 * n_tri` indices. On success writes `2 * n_vertices`
+ * doubles to `uv_out` (u, v per input vertex, same order, model units, aligned to the plan) and fills
+ * `*report`; on failure writes nothing. `uv_capacity` is the size of `uv_out` in doubles: smaller
+ * than `2 * n_vertices` gives `SG_ERR_BUFFER_TOO_SMALL`. Errors: the mesh validation codes,
+ * `SG_ERR_NORMALS_DOWN`, `SG_ERR_NOT_HEIGHT_FIELD` (plan mode), `SG_ERR_TOO_DISTORTED`,
+ * `SG_ERR_FLATTEN_FAILED`, `SG_ERR_INVALID_ARGUMENT` / `SG_ERR_NON_FINITE` for bad parameters,
+ * `SG_ERR_STRUCT_SIZE`, `SG_ERR_NULL_POINTER`.
+ */
+int32_t sg_flatten(const double *xyz,
+                   size_t n_vertices,
+                   const uint32_t *tri,
+                   size_t n_tri,
+                   const struct SgFlattenParams *params,
+                   double *uv_out,
+                   size_t uv_capacity,
+                   struct SgFlattenReport *report);
 
 /**
  * An `SgMeshInfo` with `struct_size` set and everything else zero.

@@ -9,6 +9,7 @@
 
 #![allow(clippy::missing_safety_doc)] // every function's safety contract is documented in the header
 
+pub mod flatten;
 pub mod mesh;
 pub mod status;
 // [ffi modules]
@@ -85,7 +86,6 @@ macro_rules! ffi_boundary {
 pub(crate) use ffi_boundary;
 
 /// A shared reference from a pointer that must not be NULL.
-#[allow(dead_code)] // first used by the handle-taking functions of the pipeline stages
 pub(crate) unsafe fn arg<'a, T>(p: *const T, name: &str) -> std::result::Result<&'a T, FfiError> {
     p.as_ref().ok_or_else(|| null(name))
 }
