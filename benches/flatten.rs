@@ -1,0 +1,72 @@
+//! Criterion benches of the flattening stage: `flatten` on the built-in roofs and on the case study
+//! split 1-to-4 (7.7k faces), and 10k point locations in a flattening.
+//!
+//! `cargo bench --bench flatten`
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use shellgrid::mesh::{Point, TriMesh};
+use shellgrid::{flatten, surfaces, FlattenOptions};
+use std::collections::BTreeMap;
+use std::hint::black_box;
+use std::time::Duration;
+
+/// Splits every face into four at its edge midpoints (the surface is unchanged).
+fn split_1_to_4(m: &TriMesh) -> TriMesh {
+    let mut positions = m.positions.clone();
+    let mut midpoint: BTreeMap<[u32; 2], u32> = BTreeMap::new();
+    let mut mid = |a: u32, b: u32, positions: &mut Vec<Point>| {
+        *midpoint.entry([a.min(b), a.max(b)]).or_insert_with(|| {
+            positions.push(Point::from((positions[a as usize].coords + positions[b as usize].coords) * 0.5));
+            positions.len() as u32 - 1
+        })
+    };
+    let mut triangles = Vec::with_capacity(4 * m.n_faces());
+    for &[a, b, c] in &m.triangles {
+        let (ab, bc, ca) = (mid(a, b, &mut positions), mid(b, c, &mut positions), mid(c, a, &mut positions));
+        triangles.extend([[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]);
+    }
+    TriMesh::new(positions, triangles)
+}
+
+fn bench_flatten(c: &mut Criterion) {
+    let mut group = c.benchmark_group("flatten");
+    group.sample_size(20).measurement_time(Duration::from_secs(4));
+    let mut meshes: Vec<(String, TriMesh)> =
+        surfaces::NAMES.iter().map(|n| (n.to_string(), surfaces::builtin_cached(n).unwrap().mesh.clone())).collect();
+    let split = split_1_to_4(&surfaces::builtin_cached("case-study").unwrap().mesh);
+    meshes.push((format!("case-study-x4-{}f", split.n_faces()), split));
+    for (name, mesh) in &meshes {
+        group.bench_with_input(BenchmarkId::from_parameter(name), mesh, |b, m| {
+            b.iter(|| flatten(black_box(m), &FlattenOptions::default()).unwrap())
+        });
+    }
+    group.finish();
+}
+
+fn bench_locate(c: &mut Criterion) {
+    let mesh = &surfaces::builtin_cached("case-study").unwrap().mesh;
+    let (flat, _) = flatten(mesh, &FlattenOptions::default()).unwrap();
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in flat.uv() {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    // 10k points on a 100 x 100 lattice over the bounding box (some fall outside the outline).
+    let points: Vec<[f64; 2]> = (0..10_000)
+        .map(|i| {
+            let (x, y) = ((i % 100) as f64 + 0.5, (i / 100) as f64 + 0.5);
+            [lo[0] + (hi[0] - lo[0]) * x / 100.0, lo[1] + (hi[1] - lo[1]) * y / 100.0]
+        })
+        .collect();
+    c.bench_function("locate/10k-case-study", |b| {
+        b.iter(|| points.iter().filter(|&&p| flat.locate(black_box(p)).is_some()).count())
+    });
+    c.bench_function("locate_clamped/10k-case-study", |b| {
+        b.iter(|| points.iter().map(|&p| flat.locate_clamped(black_box(p)).1).sum::<f64>())
+    });
+}
+
+criterion_group!(benches, bench_flatten, bench_locate);
+criterion_main!(benches);
