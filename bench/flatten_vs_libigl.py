@@ -5,7 +5,7 @@ Setup:  pip install libigl numpy      (tested with libigl 2.6.3 / numpy 2)
 Run:    python3 bench/flatten_vs_libigl.py [OUT_DIR]
 
 1. `cargo run --release --example flatten_bench -- OUT_DIR` writes the meshes (the four built-in
-   roofs and the case study split 1-to-4 to about 2k / 8k / 31k faces) and prints shellgrid's time
+   roofs, 1.1k-2.1k faces, and copies split 1-to-4: 4.6k, 6.2k, 7.7k, 30.8k and 33k faces) and prints shellgrid's time
    (best of 3, in process, file output excluded) and report per mesh.
 2. libigl on each OBJ: harmonic initialisation with the boundary on a circle (libigl tutorial 503),
    `arap_precomputation` + `arap_solve` with 100 iterations and one pinned vertex, timed from the harmonic map to the

@@ -4,9 +4,9 @@
 //! ```text
 //! cargo run --release --example flatten_bench -- OUT_DIR
 //! ```
-//! For each built-in roof `NAME` it writes `OUT_DIR/NAME.obj` (the built-in mesh) and, for the
-//! default case study, `case-study-Nk.obj` split 1-to-4 until it has at least half of 3k, 10k and 40k
-//! faces. It prints one JSON line per mesh: file, faces, seconds (best of 3) and the report.
+//! It writes `OUT_DIR/NAME.obj` for each built-in roof (1.1k to 2.1k faces) and larger copies split
+//! 1-to-4 once or twice, `NAME-x4.obj` / `NAME-x16.obj`: saddle 4.6k, courtyard 6.2k, case study 7.7k
+//! and 30.8k, dome 33k faces. It prints one JSON line per mesh: file, faces, seconds (best of 3) and the report.
 
 use shellgrid::mesh::{Point, TriMesh};
 use shellgrid::{flatten, FlattenOptions};
@@ -21,15 +21,13 @@ fn main() {
     for name in shellgrid::surfaces::NAMES {
         meshes.push((name.to_string(), shellgrid::surfaces::builtin_cached(name).unwrap().mesh.clone()));
     }
-    let base = &shellgrid::surfaces::builtin_cached("case-study").unwrap().mesh;
-    for target in [3_000, 10_000, 40_000] {
-        let mut m = base.clone();
-        while m.n_faces() < target / 2 {
+    for (name, splits) in [("saddle", 1), ("courtyard", 1), ("case-study", 1), ("case-study", 2), ("dome", 2)] {
+        let mut m = shellgrid::surfaces::builtin_cached(name).unwrap().mesh.clone();
+        for _ in 0..splits {
             m = split_1_to_4(&m);
         }
-        meshes.push((format!("case-study-{}k", m.n_faces() / 1000), m));
+        meshes.push((format!("{name}-x{}", 4usize.pow(splits)), m));
     }
-    meshes.dedup_by(|a, b| a.0 == b.0);
     for (name, mesh) in &meshes {
         let path = Path::new(&out).join(format!("{name}.obj"));
         std::fs::write(&path, obj(mesh)).expect("write OBJ");

@@ -361,3 +361,32 @@ fn bad_input_is_a_typed_error() {
     let ok = Flattening::from_uv(s.mesh.clone(), f.uv().to_vec()).unwrap();
     assert_eq!(ok.uv(), f.uv());
 }
+
+#[test]
+fn tilted_roof_with_a_hole_goes_through_tutte_and_keeps_its_shape() {
+    // The courtyard roof tipped 80 degrees about x: no longer a height field (its plan folds), so the
+    // start is Tutte's embedding with the hole filled by a fan; ARAP must then find the same shape.
+    let s = surfaces::builtin_cached("courtyard").unwrap();
+    let (c, sn) = (80f64.to_radians().cos(), 80f64.to_radians().sin());
+    let tilted = TriMesh::new(
+        s.mesh.positions.iter().map(|p| Point::new(p.x, c * p.y - sn * p.z, sn * p.y + c * p.z)).collect(),
+        s.mesh.triangles.clone(),
+    );
+    let (_, upright) = flatten(&s.mesh, &FlattenOptions::default()).unwrap();
+    let (f, r) = flatten(&tilted, &FlattenOptions { max_iterations: 400, ..Default::default() }).unwrap();
+    assert_eq!(r.start, shellgrid::flatten::FlattenStart::Tutte, "{r:?}");
+    assert_eq!((r.flipped_triangles, r.boundary_overlaps), (0, 0));
+    assert_injective(&f, "tilted courtyard");
+    assert!(
+        r.edge_length_rms_error < 2.0 * upright.edge_length_rms_error,
+        "{} vs {}",
+        r.edge_length_rms_error,
+        upright.edge_length_rms_error
+    );
+}
+
+#[test]
+fn flattening_is_send_and_sync() {
+    fn shareable<T: Send + Sync>() {}
+    shareable::<Flattening>();
+}
