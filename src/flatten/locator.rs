@@ -63,27 +63,39 @@ impl UvLocator {
             boundary: SegmentBvh::new(Vec::new(), Vec::new()),
             segment_faces: Vec::new(),
         };
-        let mut entries: Vec<(u32, u32)> = Vec::with_capacity(4 * triangles.len());
-        for (f, t) in triangles.iter().enumerate() {
+        // Counting sort into cells: count, prefix-sum, fill (faces stay in increasing order per cell).
+        let cells_of = |t: &[u32; 3]| {
             let p = face_uv(uv, *t);
-            let (x0, y0) = locator.cell_of([p[0][0].min(p[1][0]).min(p[2][0]), p[0][1].min(p[1][1]).min(p[2][1])]);
-            let (x1, y1) = locator.cell_of([p[0][0].max(p[1][0]).max(p[2][0]), p[0][1].max(p[1][1]).max(p[2][1])]);
+            let lo = locator.cell_of([p[0][0].min(p[1][0]).min(p[2][0]), p[0][1].min(p[1][1]).min(p[2][1])]);
+            let hi = locator.cell_of([p[0][0].max(p[1][0]).max(p[2][0]), p[0][1].max(p[1][1]).max(p[2][1])]);
+            (lo, hi)
+        };
+        let mut offsets = vec![0u32; nx * ny + 1];
+        for t in triangles {
+            let ((x0, y0), (x1, y1)) = cells_of(t);
             for y in y0..=y1 {
                 for x in x0..=x1 {
-                    entries.push(((y * nx + x) as u32, f as u32));
+                    offsets[y * nx + x + 1] += 1;
                 }
             }
-        }
-        entries.sort_unstable();
-        let mut offsets = vec![0u32; nx * ny + 1];
-        for &(c, _) in &entries {
-            offsets[c as usize + 1] += 1;
         }
         for i in 0..nx * ny {
             offsets[i + 1] += offsets[i];
         }
+        let mut fill = offsets.clone();
+        let mut faces = vec![0u32; offsets[nx * ny] as usize];
+        for (f, t) in triangles.iter().enumerate() {
+            let ((x0, y0), (x1, y1)) = cells_of(t);
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    let c = y * nx + x;
+                    faces[fill[c] as usize] = f as u32;
+                    fill[c] += 1;
+                }
+            }
+        }
         locator.offsets = offsets;
-        locator.faces = entries.into_iter().map(|(_, f)| f).collect();
+        locator.faces = faces;
         let points: Vec<Point> = uv.iter().map(|p| Point::new(p[0], p[1], 0.0)).collect();
         let segments: Vec<[u32; 2]> = boundary.iter().map(|(s, _)| *s).collect();
         locator.segment_faces = boundary

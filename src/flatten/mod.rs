@@ -81,7 +81,7 @@ impl Default for FlattenOptions {
         FlattenOptions {
             mode: FlattenMode::Isometric,
             max_iterations: 100,
-            relative_tolerance: 1e-6,
+            relative_tolerance: 1e-5,
             warn_rms_length_error: 0.05,
             max_rms_length_error: 0.25,
         }
@@ -194,8 +194,8 @@ pub fn flatten(mesh: &TriMesh, opts: &FlattenOptions) -> Result<(Flattening, Fla
     }
     let arap_energy = Arap::energy_of(&uv, &mesh.triangles, &elements);
     let report = FlattenReport {
-        flipped_triangles: 0,
-        boundary_overlaps: 0,
+        flipped_triangles: flipped.len(),
+        boundary_overlaps: overlaps,
         edge_ratio_min: d.edge_ratio_min,
         edge_ratio_max: d.edge_ratio_max,
         edge_length_rms_error: d.edge_length_rms_error,
