@@ -31,7 +31,7 @@ pub struct SgFlattenParams {
     pub mode: i32,
     /// Maximum ARAP iterations (default 100).
     pub max_iterations: u64,
-    /// Stop when an iteration lowers the energy by less than this fraction (default 1e-5).
+    /// Stop when an iteration lowers the energy by less than this fraction (default 1e-6).
     pub relative_tolerance: f64,
     /// Edge-length rms error above which the report counts a warning (default 0.05 = 5 %).
     pub warn_rms_length_error: f64,

@@ -5,7 +5,8 @@
 //! Jacobian `J_t` (see [`super::frames`]). The local step picks `R_t` in closed form; the global
 //! step solves `K u = b` for u and v with the P1 stiffness matrix `K_ij = sum_t A_t g_i . g_j` (the
 //! cotangent Laplacian, positive semi-definite for any triangle shapes, null space = translations).
-//! One vertex is pinned by a penalty on its diagonal, which fixes exactly the translation (the energy
+//! Plain iterations are Anderson-accelerated ([`super::anderson`]) with an energy safeguard, so the
+//! energy still never increases. One vertex is pinned by a penalty on its diagonal, which fixes exactly the translation (the energy
 //! is translation invariant), so `K` is positive definite and factored once; every iteration reuses
 //! the factor with two right-hand sides.
 //!
@@ -14,6 +15,7 @@
 //! halved until the boundary loops stay disjoint. For fixed rotations the energy is convex in uv, so
 //! every shortened step still lowers it, and every iterate stays injective.
 
+use super::anderson::Anderson;
 use super::frames::{closest_rotation, face_uv, jacobian, Element};
 use super::injectivity::{boundary_overlaps, max_flip_free_step};
 use super::solver::SpdSolver;
@@ -24,6 +26,8 @@ use faer::sparse::Triplet;
 const FLIP_STEP_FRACTION: f64 = 0.8;
 /// Halvings of a bounded step before giving up on an iteration.
 const MAX_HALVINGS: usize = 30;
+/// Differences remembered by the Anderson accelerator of plain ARAP.
+const ANDERSON_DEPTH: usize = 5;
 
 /// The prefactored ARAP problem on one mesh.
 pub(crate) struct Arap<'a> {
@@ -102,17 +106,44 @@ impl<'a> Arap<'a> {
         (0..n).map(|v| [rhs[v], rhs[n + v]]).collect()
     }
 
-    /// Plain local/global iterations from `uv` (not guaranteed injective); returns the iteration count.
+    /// Plain local/global iterations from `uv` (not guaranteed injective), Anderson-accelerated with
+    /// an energy safeguard: an extrapolated point is kept only when it lowers the energy, else the
+    /// plain step (which never raises it) is taken and the history reset. Returns the iteration count.
     pub(crate) fn solve(&mut self, uv: &mut Vec<[f64; 2]>, stop: StopRule) -> usize {
-        self.iterate(uv, stop, None)
+        let mut rotations = Vec::with_capacity(self.triangles.len());
+        let mut candidate_rotations = Vec::with_capacity(self.triangles.len());
+        let mut rhs = Vec::with_capacity(2 * self.n);
+        let mut anderson = Anderson::new(ANDERSON_DEPTH);
+        let mut energy = self.local(uv, &mut rotations);
+        let mut iterations = 0;
+        while iterations < stop.max_iterations {
+            let target = self.global(&rotations, uv[self.pin], &mut rhs);
+            iterations += 1;
+            let extrapolated: Vec<[f64; 2]> = anderson
+                .extrapolate(uv.as_flattened(), target.as_flattened())
+                .chunks_exact(2)
+                .map(|c| [c[0], c[1]])
+                .collect();
+            let previous = energy;
+            let candidate_energy = self.local(&extrapolated, &mut candidate_rotations);
+            if candidate_energy <= previous {
+                *uv = extrapolated;
+                energy = candidate_energy;
+                std::mem::swap(&mut rotations, &mut candidate_rotations);
+            } else {
+                anderson.reset();
+                *uv = target;
+                energy = self.local(uv, &mut rotations);
+            }
+            if converged(previous, energy, stop) {
+                break;
+            }
+        }
+        iterations
     }
 
     /// Bounded iterations from an injective `uv`: every iterate stays injective (see module docs).
     pub(crate) fn solve_bounded(&mut self, uv: &mut Vec<[f64; 2]>, stop: StopRule, loops: &[Vec<u32>]) -> usize {
-        self.iterate(uv, stop, Some(loops))
-    }
-
-    fn iterate(&mut self, uv: &mut Vec<[f64; 2]>, stop: StopRule, bounded: Option<&[Vec<u32>]>) -> usize {
         let mut rotations = Vec::with_capacity(self.triangles.len());
         let mut rhs = Vec::with_capacity(2 * self.n);
         let mut energy = self.local(uv, &mut rotations);
@@ -120,36 +151,33 @@ impl<'a> Arap<'a> {
         while iterations < stop.max_iterations {
             let target = self.global(&rotations, uv[self.pin], &mut rhs);
             iterations += 1;
-            match bounded {
-                None => *uv = target,
-                Some(loops) => {
-                    let dir: Vec<[f64; 2]> =
-                        target.iter().zip(uv.iter()).map(|(t, u)| [t[0] - u[0], t[1] - u[1]]).collect();
-                    let mut step = (FLIP_STEP_FRACTION * max_flip_free_step(uv, &dir, self.triangles)).min(1.0);
-                    let mut accepted = None;
-                    for _ in 0..MAX_HALVINGS {
-                        let next: Vec<[f64; 2]> =
-                            uv.iter().zip(&dir).map(|(u, d)| [u[0] + step * d[0], u[1] + step * d[1]]).collect();
-                        if boundary_overlaps(&next, loops) == 0 {
-                            accepted = Some(next);
-                            break;
-                        }
-                        step *= 0.5;
-                    }
-                    match accepted {
-                        Some(next) => *uv = next,
-                        None => break,
-                    }
+            let dir: Vec<[f64; 2]> = target.iter().zip(uv.iter()).map(|(t, u)| [t[0] - u[0], t[1] - u[1]]).collect();
+            let mut step = (FLIP_STEP_FRACTION * max_flip_free_step(uv, &dir, self.triangles)).min(1.0);
+            let mut accepted = None;
+            for _ in 0..MAX_HALVINGS {
+                let next: Vec<[f64; 2]> =
+                    uv.iter().zip(&dir).map(|(u, d)| [u[0] + step * d[0], u[1] + step * d[1]]).collect();
+                if boundary_overlaps(&next, loops) == 0 {
+                    accepted = Some(next);
+                    break;
                 }
+                step *= 0.5;
             }
+            let Some(next) = accepted else { break };
+            *uv = next;
             let previous = energy;
             energy = self.local(uv, &mut rotations);
-            if energy <= 1e-30 || (previous - energy).abs() <= stop.relative_tolerance * previous {
+            if converged(previous, energy, stop) {
                 break;
             }
         }
         iterations
     }
+}
+
+/// True when an iteration lowered the energy by less than the relative tolerance (or it vanished).
+fn converged(previous: f64, energy: f64, stop: StopRule) -> bool {
+    energy <= 1e-30 || (previous - energy).abs() <= stop.relative_tolerance * previous
 }
 
 /// Closest rotations into `rotations`; returns the unnormalised energy `sum A ||J - R||^2`.

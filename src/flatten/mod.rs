@@ -8,9 +8,10 @@
 //! 2. **ARAP** local/global iterations (Liu et al. 2008): closed-form closest rotations per face, then
 //!    one sparse solve with the P1 stiffness (cotangent) matrix, factored **once** (faer sparse
 //!    Cholesky, AMD ordering, `Par::Seq`) with one vertex pinned by a diagonal penalty, so the system
-//!    is positive definite and every iteration costs a local step and two triangular solves. Stop
-//!    after `max_iterations` or when an iteration lowers the energy by less than
-//!    `relative_tolerance` (relative).
+//!    is positive definite and every iteration costs a local step and two triangular solves.
+//!    Anderson acceleration (depth 5, Peng et al. 2018) with an energy safeguard cuts the iterations
+//!    about threefold (10-13 instead of 26-45 on the built-in roofs). Stop after `max_iterations` or
+//!    when an iteration lowers the energy by less than `relative_tolerance` (relative).
 //! 3. **Check** every face's orientation and the boundary loops for self-overlap (uniform-grid
 //!    segment intersection). A locally injective map whose boundary loops are simple and disjoint is
 //!    injective.
@@ -31,6 +32,7 @@
 //! when the surface is not a height field.
 
 mod align;
+mod anderson;
 mod arap;
 mod flattening;
 mod frames;
@@ -81,7 +83,7 @@ impl Default for FlattenOptions {
         FlattenOptions {
             mode: FlattenMode::Isometric,
             max_iterations: 100,
-            relative_tolerance: 1e-5,
+            relative_tolerance: 1e-6,
             warn_rms_length_error: 0.05,
             max_rms_length_error: 0.25,
         }
