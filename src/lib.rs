@@ -16,6 +16,7 @@ pub mod surfaces;
 // further pipeline stages (one module each) are declared below, in pipeline order
 pub mod flatten;
 // [stage modules]
+pub mod genome;
 
 pub use error::{Error, Result};
 pub use flatten::{flatten, FlattenMode, FlattenOptions, FlattenReport, Flattening, Location};
