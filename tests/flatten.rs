@@ -390,3 +390,29 @@ fn flattening_is_send_and_sync() {
     fn shareable<T: Send + Sync>() {}
     shareable::<Flattening>();
 }
+
+#[test]
+fn random_bumpy_roofs_with_jittered_grids_flatten_injectively_and_map_back() {
+    let mut rng = Rng(2026);
+    for case in 0..12 {
+        // Random bumps (height up to a third of the span) over a jittered 30 x 20 grid.
+        let bumps: Vec<[f64; 4]> =
+            (0..4).map(|_| [rng.next(), rng.next(), 0.1 + 0.3 * rng.next(), 6.0 * (rng.next() - 0.5)]).collect();
+        let jitter: Vec<[f64; 2]> = (0..31 * 21).map(|_| [rng.next() - 0.5, rng.next() - 0.5]).collect();
+        let m = grid_mesh(30, 20, |u, v| {
+            let k = (v * 20.0).round() as usize * 31 + (u * 30.0).round() as usize;
+            let inner = u > 0.0 && u < 1.0 && v > 0.0 && v < 1.0;
+            let (ju, jv) = if inner { (jitter[k][0] * 0.6 / 30.0, jitter[k][1] * 0.6 / 20.0) } else { (0.0, 0.0) };
+            let (x, y) = (u + ju, v + jv);
+            let z: f64 =
+                bumps.iter().map(|b| b[3] * (-((x - b[0]).powi(2) + (y - b[1]).powi(2)) / (b[2] * b[2])).exp()).sum();
+            Point::new(20.0 * x, 14.0 * y, z)
+        });
+        let (f, r) = flatten(&m, &FlattenOptions { max_rms_length_error: 1.0, ..Default::default() }).unwrap();
+        assert_eq!((r.flipped_triangles, r.boundary_overlaps), (0, 0), "case {case}");
+        assert_injective(&f, "bumpy");
+        for (v, p) in f.mesh().positions.iter().enumerate() {
+            assert!((f.map_to_surface(f.uv()[v]).unwrap() - p).norm() < 1e-9, "case {case} vertex {v}");
+        }
+    }
+}

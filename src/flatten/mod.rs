@@ -20,9 +20,13 @@
 //!    free boundaries") and halved until the boundary stays simple. Every iterate is injective by
 //!    construction and the energy still decreases monotonically (it is convex in uv for fixed
 //!    rotations), so the result is guaranteed fold-free; it may be more distorted than plain ARAP.
+//!    The final result is checked once more: rounding can never slip a fold through (it would be
+//!    [`Error::FlattenFolded`], not a folded flattening).
 //! 5. **Alignment**: a rigid motion (rotation + translation, no scaling, never a reflection) fitted
 //!    by weighted 2D Procrustes (vertex areas as weights) onto the plan projection, so `alpha = 0`
-//!    means the same plan direction on every surface and uv lengths are true lengths.
+//!    means the same plan direction on every surface and uv lengths are true lengths. The faces
+//!    keep their orientation in uv, so a mesh with normals down would come out mirrored: it is
+//!    refused ([`Error::FlattenNormalsDown`]; `TriMesh::orient` fixes it).
 //!
 //! Why this and not LSCM or SLIM: ARAP is the energy Squisher users expect (lengths and areas kept),
 //! the single prefactored matrix makes it fast, the plan start makes it converge in a few iterations
