@@ -13,6 +13,41 @@
 #define SG_ABI_VERSION 1
 
 /**
+ * `SgFlattenParams.mode`: as-rigid-as-possible (default).
+ */
+#define SG_FLATTEN_MODE_ISOMETRIC 0
+
+/**
+ * `SgFlattenParams.mode`: vertical projection onto XY (height fields only).
+ */
+#define SG_FLATTEN_MODE_PLAN 1
+
+/**
+ * `SgFlattenReport.method`: the plan projection.
+ */
+#define SG_FLATTEN_METHOD_PLAN_PROJECTION 0
+
+/**
+ * `SgFlattenReport.method`: plain ARAP, verified injective.
+ */
+#define SG_FLATTEN_METHOD_ARAP 1
+
+/**
+ * `SgFlattenReport.method`: the injective fallback (bounded ARAP from an embedding).
+ */
+#define SG_FLATTEN_METHOD_BOUNDED_ARAP 2
+
+/**
+ * `SgFlattenReport.start`: iterations started from the plan projection.
+ */
+#define SG_FLATTEN_START_PLAN_PROJECTION 0
+
+/**
+ * `SgFlattenReport.start`: iterations started from Tutte's embedding.
+ */
+#define SG_FLATTEN_START_TUTTE 1
+
+/**
  * Success.
  */
 #define SG_OK 0
@@ -123,6 +158,196 @@
 #define SG_ERR_UNREFERENCED_VERTEX 29
 
 /**
+ * Plan-mode flattening of a surface that is not a height field.
+ */
+#define SG_ERR_NOT_HEIGHT_FIELD 70
+
+/**
+ * The flattening's edge-length rms error exceeds `max_rms_length_error`.
+ */
+#define SG_ERR_TOO_DISTORTED 71
+
+/**
+ * A supplied uv map folds (flipped faces or overlapping boundary).
+ */
+#define SG_ERR_FLATTEN_FOLDED 72
+
+/**
+ * The mesh normals point down; orient it first.
+ */
+#define SG_ERR_NORMALS_DOWN 73
+
+/**
+ * A flattening linear system could not be solved (degenerate faces).
+ */
+#define SG_ERR_FLATTEN_FAILED 74
+
+/**
+ * The grid length is zero or negative.
+ */
+#define SG_ERR_GRID_LENGTH 90
+
+/**
+ * Given lattice counts nx, ny do not cover the surface (the message names counts that would).
+ */
+#define SG_ERR_LATTICE_TOO_SMALL 91
+
+/**
+ * No lattice triangle lies on the surface (grid length too large).
+ */
+#define SG_ERR_NO_FACE_SURVIVES 92
+
+/**
+ * The lattice anchor is not on the flat surface.
+ */
+#define SG_ERR_ANCHOR_OFF_SURFACE 93
+
+/**
+ * The clipped lattice cannot follow the outline (a part narrower than about one member).
+ */
+#define SG_ERR_GRID_TOPOLOGY 94
+
+/**
+ * A grid node could not be mapped back onto the surface.
+ */
+#define SG_ERR_MAP_BACK_FAILED 95
+
+/**
+ * A member section has bad dimensions or constants.
+ */
+#define SG_ERR_FRAME_SECTION 110
+
+/**
+ * A material constant is out of range (E, G, nu, rho, fy).
+ */
+#define SG_ERR_FRAME_MATERIAL 111
+
+/**
+ * A support point is farther than the tolerance from the grid boundary.
+ */
+#define SG_ERR_SUPPORT_OFF_GRID 112
+
+/**
+ * Two support points snap to the same node.
+ */
+#define SG_ERR_SUPPORT_CONFLICT 113
+
+/**
+ * The supports leave a rigid-body motion free.
+ */
+#define SG_ERR_TOO_FEW_SUPPORTS 114
+
+/**
+ * All hinged supports lie on one line.
+ */
+#define SG_ERR_COLLINEAR_SUPPORTS 115
+
+/**
+ * The frame stiffness matrix is singular (a mechanism).
+ */
+#define SG_ERR_SINGULAR_FRAME 116
+
+/**
+ * A load is NaN, infinite or on a missing node.
+ */
+#define SG_ERR_FRAME_LOAD 117
+
+/**
+ * A member has zero length or a web vector along its axis.
+ */
+#define SG_ERR_DEGENERATE_MEMBER 118
+
+/**
+ * An explicit frame model is inconsistent.
+ */
+#define SG_ERR_FRAME_MODEL 119
+
+/**
+ * The buckling eigen-solver found no converged mode.
+ */
+#define SG_ERR_BUCKLING_NOT_CONVERGED 120
+
+/**
+ * A gene's bounds, step or kind are inconsistent (min > max, step <= 0, ...).
+ */
+#define SG_ERR_INVALID_GENE 130
+
+/**
+ * A saved history does not match the problem or the run options it is resumed with.
+ */
+#define SG_ERR_RESUME_MISMATCH 131
+
+/**
+ * A problem configuration is inconsistent (see the message for the field).
+ */
+#define SG_ERR_INVALID_PROBLEM 140
+
+/**
+ * A gene vector has the wrong number of values.
+ */
+#define SG_ERR_GENE_COUNT 141
+
+/**
+ * A gene value is outside its range.
+ */
+#define SG_ERR_GENE_OUT_OF_RANGE 142
+
+/**
+ * `SgStructureParams.section_kind`: I/H section, `section_dims` = h, b, t_web, t_flange (mm).
+ */
+#define SG_SECTION_IBEAM 0
+
+/**
+ * `SgStructureParams.section_kind`: rectangular hollow section, `section_dims` = h, b, t (mm).
+ */
+#define SG_SECTION_RHS 1
+
+/**
+ * `SgStructureParams.section_kind`: circular hollow section, `section_dims` = d, t (mm).
+ */
+#define SG_SECTION_CHS 2
+
+/**
+ * `SgStructureParams.section_kind`: properties given in `section_properties`.
+ */
+#define SG_SECTION_GIVEN 3
+
+/**
+ * `SgFrameResult.buckling_status`: no buckling analysis was requested.
+ */
+#define SG_BUCKLING_NOT_REQUESTED 0
+
+/**
+ * `SgFrameResult.buckling_status`: every requested mode converged.
+ */
+#define SG_BUCKLING_CONVERGED 1
+
+/**
+ * `SgFrameResult.buckling_status`: fewer modes than requested converged.
+ */
+#define SG_BUCKLING_PARTIAL 2
+
+/**
+ * `SgFrameResult.buckling_status`: no compression anywhere, so no positive buckling factor.
+ */
+#define SG_BUCKLING_NONE_POSITIVE 3
+
+/**
+ * Node flag (`sg_grid_node_flags`): interior node.
+ */
+#define SG_NODE_INTERIOR 0
+
+/**
+ * Node flag: boundary node.
+ */
+#define SG_NODE_BOUNDARY 1
+
+/**
+ * Node flag: boundary node on an outline corner.
+ */
+#define SG_NODE_CORNER 2
+
+/**
  * Default iterations: 10 (as pmp-library and the MeshLab comparison use).
  */
 #define RemeshOptions_DEFAULT_ITERATIONS 10
@@ -133,10 +358,134 @@
 #define RemeshOptions_DEFAULT_MAX_FACES 5000000
 
 /**
+ * An immutable, thread-safe analysis result (opaque).
+ */
+typedef struct SgFrameAnalysis SgFrameAnalysis;
+
+/**
+ * Opaque handle to a grid and its report. Create with `sg_grid_new`, release with `sg_grid_free`.
+ */
+typedef struct SgGrid SgGrid;
+
+/**
  * An immutable triangle mesh owned by the library (positions in model units, counter-clockwise
  * triangles). Safe to read from several threads at once.
  */
 typedef struct SgMesh SgMesh;
+
+/**
+ * Opaque handle to a prepared surface. Create with `sg_surface_new`, release with `sg_surface_free`.
+ */
+typedef struct SgSurface SgSurface;
+
+/**
+ * Flattening parameters (see `FlattenOptions`); fill with `sg_flatten_params_default`.
+ */
+typedef struct SgFlattenParams {
+  /**
+   * Set to `sizeof(SgFlattenParams)` (done by `sg_flatten_params_default`).
+   */
+  uint32_t struct_size;
+  /**
+   * `SG_FLATTEN_MODE_ISOMETRIC` (default) or `SG_FLATTEN_MODE_PLAN`.
+   */
+  int32_t mode;
+  /**
+   * Maximum ARAP iterations (default 100).
+   */
+  uint64_t max_iterations;
+  /**
+   * Stop when an iteration lowers the energy by less than this fraction (default 1e-6).
+   */
+  double relative_tolerance;
+  /**
+   * Edge-length rms error above which the report counts a warning (default 0.05 = 5 %).
+   */
+  double warn_rms_length_error;
+  /**
+   * Edge-length rms error above which `sg_flatten` fails with `SG_ERR_TOO_DISTORTED` (default 0.25).
+   */
+  double max_rms_length_error;
+} SgFlattenParams;
+
+/**
+ * The flattening report as a flat struct (see `FlattenReport`); fill with
+ * `sg_flatten_report_default` before passing it.
+ */
+typedef struct SgFlattenReport {
+  /**
+   * Set to `sizeof(SgFlattenReport)`.
+   */
+  uint32_t struct_size;
+  /**
+   * `SG_FLATTEN_METHOD_*`: the method that produced the uv.
+   */
+  int32_t method;
+  /**
+   * `SG_FLATTEN_START_*`: where the iterations started.
+   */
+  int32_t start;
+  /**
+   * 1 when plain ARAP folded and the injective fallback ran, else 0.
+   */
+  int32_t fallback_used;
+  /**
+   * Flipped faces (0 on success).
+   */
+  uint64_t flipped_triangles;
+  /**
+   * Intersecting boundary segment pairs (0 on success).
+   */
+  uint64_t boundary_overlaps;
+  /**
+   * ARAP iterations of the method that produced the result.
+   */
+  uint64_t iterations;
+  /**
+   * Number of warnings (e.g. distortion above the warning level; messages in the JSON report).
+   */
+  uint64_t n_warnings;
+  /**
+   * Smallest edge-length ratio 2D / 3D.
+   */
+  double edge_ratio_min;
+  /**
+   * Largest edge-length ratio 2D / 3D.
+   */
+  double edge_ratio_max;
+  /**
+   * Edge-length rms relative error (0.01 = 1 %).
+   */
+  double edge_length_rms_error;
+  /**
+   * Largest `|A2/A3 - 1|`.
+   */
+  double area_distortion_max;
+  /**
+   * Area-weighted mean `|A2/A3 - 1|`.
+   */
+  double area_distortion_mean;
+  /**
+   * Largest `sigma1 / sigma2`.
+   */
+  double angle_distortion_max;
+  /**
+   * Area-weighted mean `sigma1 / sigma2`.
+   */
+  double angle_distortion_mean;
+  /**
+   * Normalised ARAP energy.
+   */
+  double arap_energy;
+  /**
+   * Rotation applied to align with the plan, degrees.
+   */
+  double alignment_rotation_deg;
+  /**
+   * Wall-clock seconds.
+   */
+  double seconds;
+} SgFlattenReport;
 
 /**
  * Summary of a valid mesh, filled by `sg_mesh_validate`.
@@ -343,6 +692,364 @@ typedef struct SgRemeshReport {
   double seconds;
 } SgRemeshReport;
 
+/**
+ * Parameters of the structural analysis. Fill with `sg_structure_params_default()` and change
+ * what you need. Units: section dimensions mm, everything else SI; support points model units.
+ */
+typedef struct SgStructureParams {
+  /**
+   * Set to `sizeof(SgStructureParams)` (done by `sg_structure_params_default`).
+   */
+  uint32_t struct_size;
+  /**
+   * `SG_SECTION_IBEAM` (default), `SG_SECTION_RHS`, `SG_SECTION_CHS` or `SG_SECTION_GIVEN`.
+   */
+  int32_t section_kind;
+  /**
+   * Section dimensions in mm (see the kinds); default 250, 120, 6, 8.
+   */
+  double section_dims[4];
+  /**
+   * For `SG_SECTION_GIVEN`: A (m2), Iy (strong, m4), Iz (m4), J (m4), Wy (m3), Wz (m3).
+   */
+  double section_properties[6];
+  /**
+   * Young's modulus, Pa (default 70e9, aluminium 6061-T6).
+   */
+  double youngs_modulus;
+  /**
+   * Poisson's ratio (default 0.3).
+   */
+  double poisson_ratio;
+  /**
+   * Shear modulus, Pa (default 27e9; <= 0 derives E / (2 (1 + nu))).
+   */
+  double shear_modulus;
+  /**
+   * Density, kg/m3 (default 2700).
+   */
+  double density;
+  /**
+   * Design strength f_0.2 / f_y, Pa (default 240e6).
+   */
+  double strength;
+  /**
+   * Area load, kN/m2, global -Z (default 1.0).
+   */
+  double load_kn_m2;
+  /**
+   * 1: apply the area load to the plan projection (snow); 0: surface area (default).
+   */
+  int32_t plan_load;
+  /**
+   * 1: add self-weight; 0: not (default).
+   */
+  int32_t self_weight;
+  /**
+   * One model unit in metres (default 1.0; 0.001 for mm).
+   */
+  double model_unit_m;
+  /**
+   * 1: fixed supports (all six DOFs); 0: hinged (default).
+   */
+  int32_t support_fixed;
+  /**
+   * Number of automatic supports along the outer boundary, used when `support_points` is NULL
+   * (default 6).
+   */
+  uint32_t support_auto_count;
+  /**
+   * Support points, `3 * n_support_points` doubles (model units), snapped to the nearest
+   * boundary node; NULL for automatic supports.
+   */
+  const double *support_points;
+  /**
+   * Number of support points.
+   */
+  size_t n_support_points;
+  /**
+   * Largest snap distance, model units; <= 0 means the mean member length (default 0).
+   */
+  double support_tolerance;
+  /**
+   * Buckling modes to compute (default 0 = none).
+   */
+  uint32_t buckling_modes;
+  /**
+   * Elements per member in the buckling analysis (default 2).
+   */
+  uint32_t buckling_subdivisions;
+  /**
+   * 1: keep the torsional term of Kg with I_p = Iy + Iz; 0: omit it (default).
+   */
+  int32_t kg_torsion_polar;
+} SgStructureParams;
+
+/**
+ * Summary of an analysis (first load case), SI units.
+ */
+typedef struct SgFrameResult {
+  /**
+   * Set to `sizeof(SgFrameResult)` (done by `sg_frame_result_default`).
+   */
+  uint32_t struct_size;
+  /**
+   * One of `SG_BUCKLING_*`.
+   */
+  int32_t buckling_status;
+  /**
+   * Strain energy U = 1/2 F.u, J.
+   */
+  double strain_energy_j;
+  /**
+   * Sum of element energies, J (cross-check of U).
+   */
+  double element_energy_j;
+  /**
+   * Equilibrium residual |K u - F| / |F|.
+   */
+  double equilibrium_residual;
+  /**
+   * Largest node translation, m.
+   */
+  double max_displacement_m;
+  /**
+   * Total member mass, kg.
+   */
+  double mass_kg;
+  /**
+   * Largest combined stress |N|/A + |My|/Wy + |Mz|/Wz, Pa.
+   */
+  double max_stress_pa;
+  /**
+   * Largest utilisation (stress / strength).
+   */
+  double max_utilisation;
+  /**
+   * Lowest positive buckling factor (NaN when none was computed or found).
+   */
+  double first_buckling_factor;
+  /**
+   * Node count.
+   */
+  uint64_t n_nodes;
+  /**
+   * Member count.
+   */
+  uint64_t n_members;
+  /**
+   * Free DOFs.
+   */
+  uint64_t n_free_dofs;
+  /**
+   * Number of buckling factors found.
+   */
+  uint64_t n_buckling_factors;
+  /**
+   * Node of the largest displacement.
+   */
+  uint32_t max_displacement_node;
+  /**
+   * Member of the largest utilisation.
+   */
+  uint32_t max_utilisation_member;
+} SgFrameResult;
+
+/**
+ * Parameters of `sg_grid_new`; fill with `sg_grid_params_default`, then set `length`.
+ */
+typedef struct SgGridParams {
+  /**
+   * Set to `sizeof(SgGridParams)`.
+   */
+  uint32_t struct_size;
+  /**
+   * Non-zero: use `anchor` as the base point Pt; zero: the area centroid of the flat surface.
+   */
+  int32_t has_anchor;
+  /**
+   * Member length l, model units (> 0). Default 1.
+   */
+  double length;
+  /**
+   * Clockwise lattice rotation, degrees (any finite value; period 60).
+   */
+  double angle_deg;
+  /**
+   * Offset of the generation point from the anchor along x, model units.
+   */
+  double dx;
+  /**
+   * Offset of the generation point from the anchor along y, model units.
+   */
+  double dy;
+  /**
+   * Anchor Pt in the flat domain (used when `has_anchor` is non-zero).
+   */
+  double anchor[2];
+  /**
+   * Lattice cells along the first lattice direction (0 = automatic).
+   */
+  uint32_t nx;
+  /**
+   * Lattice cell rows (0 = automatic).
+   */
+  uint32_t ny;
+  /**
+   * Smoothing sweeps over boundary nodes.
+   */
+  uint32_t boundary_iterations;
+  /**
+   * Smoothing sweeps over interior nodes.
+   */
+  uint32_t interior_iterations;
+  /**
+   * Smoothing step, (0, 1].
+   */
+  double strength;
+  /**
+   * Smoothing quality guard, degrees.
+   */
+  double min_angle_deg;
+  /**
+   * Quality polish threshold, degrees (0 = no polish).
+   */
+  double polish_angle_deg;
+  /**
+   * Points (`3 * n_fixed_points` doubles, model units) whose nearest nodes are held; may be NULL
+   * when `n_fixed_points` is 0.
+   */
+  const double *fixed_points;
+  /**
+   * Number of fixed points.
+   */
+  size_t n_fixed_points;
+} SgGridParams;
+
+/**
+ * Flat summary of a grid's metrics, filled by `sg_grid_metrics` (lengths in model units).
+ */
+typedef struct SgGridMetrics {
+  /**
+   * Set to `sizeof(SgGridMetrics)`.
+   */
+  uint32_t struct_size;
+  /**
+   * Number of node types (distinct valences).
+   */
+  uint32_t node_types;
+  /**
+   * Nodes.
+   */
+  uint64_t n_nodes;
+  /**
+   * Interior nodes.
+   */
+  uint64_t n_interior;
+  /**
+   * Interior nodes with valence other than 6.
+   */
+  uint64_t n_irregular_interior;
+  /**
+   * Members.
+   */
+  uint64_t n_members;
+  /**
+   * Triangles.
+   */
+  uint64_t n_triangles;
+  /**
+   * Member length types at the surface's tolerance.
+   */
+  uint64_t member_length_types;
+  /**
+   * Total member length.
+   */
+  double member_total_length;
+  /**
+   * Mean member length.
+   */
+  double member_mean;
+  /**
+   * Standard deviation of member lengths.
+   */
+  double member_std;
+  /**
+   * Coefficient of variation r = std / mean.
+   */
+  double member_cov;
+  /**
+   * Shortest member.
+   */
+  double member_min;
+  /**
+   * Longest member.
+   */
+  double member_max;
+  /**
+   * Mean triangle shape factor (1 = equilateral).
+   */
+  double shape_mean;
+  /**
+   * Smallest shape factor.
+   */
+  double shape_min;
+  /**
+   * Smallest triangle angle, degrees.
+   */
+  double min_angle_deg;
+  /**
+   * Largest triangle angle, degrees.
+   */
+  double max_angle_deg;
+  /**
+   * Mean grid-line kink at regular interior nodes, degrees.
+   */
+  double kink_mean_deg;
+  /**
+   * Largest kink, degrees.
+   */
+  double kink_max_deg;
+  /**
+   * Largest node distance to the surface.
+   */
+  double max_node_distance;
+  /**
+   * Hausdorff distance between grid boundary and surface boundary.
+   */
+  double boundary_hausdorff;
+  /**
+   * Grid surface area, model units squared.
+   */
+  double area;
+} SgGridMetrics;
+
+/**
+ * Parameters of `sg_surface_new`; fill with `sg_surface_params_default`.
+ */
+typedef struct SgSurfaceParams {
+  /**
+   * Set to `sizeof(SgSurfaceParams)`.
+   */
+  uint32_t struct_size;
+  /**
+   * Padding, keep 0.
+   */
+  uint32_t reserved;
+  /**
+   * Length of one model unit in metres (0.001 for millimetres). Default 1.
+   */
+  double model_unit_m;
+  /**
+   * Boundary vertices turning by more than this are outline corners, degrees. Default 30.
+   */
+  double feature_angle_deg;
+  /**
+   * Member length-type tolerance of the metrics, metres. Default 0.001.
+   */
+  double length_tolerance_m;
+} SgSurfaceParams;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -367,6 +1074,36 @@ const char *sg_last_error_message(void);
  * The symbolic name of a status code, e.g. "SG_ERR_NULL_POINTER" (static string, never NULL).
  */
 const char *sg_status_name(int32_t status);
+
+/**
+ * The default flattening parameters, `struct_size` set.
+ */
+struct SgFlattenParams sg_flatten_params_default(void);
+
+/**
+ * An `SgFlattenReport` with `struct_size` set and everything else zero.
+ */
+struct SgFlattenReport sg_flatten_report_default(void);
+
+/**
+ * Flattens a disk-like mesh (holes allowed, normals up) without folds.
+ *
+ * `xyz` holds `3 * n_vertices` doubles, `tri` `3 * n_tri` indices. On success writes `2 * n_vertices`
+ * doubles to `uv_out` (u, v per input vertex, same order, model units, aligned to the plan) and fills
+ * `*report`; on failure writes nothing. `uv_capacity` is the size of `uv_out` in doubles: smaller
+ * than `2 * n_vertices` gives `SG_ERR_BUFFER_TOO_SMALL`. Errors: the mesh validation codes,
+ * `SG_ERR_NORMALS_DOWN`, `SG_ERR_NOT_HEIGHT_FIELD` (plan mode), `SG_ERR_TOO_DISTORTED`,
+ * `SG_ERR_FLATTEN_FAILED`, `SG_ERR_INVALID_ARGUMENT` / `SG_ERR_NON_FINITE` for bad parameters,
+ * `SG_ERR_STRUCT_SIZE`, `SG_ERR_NULL_POINTER`.
+ */
+int32_t sg_flatten(const double *xyz,
+                   size_t n_vertices,
+                   const uint32_t *tri,
+                   size_t n_tri,
+                   const struct SgFlattenParams *params,
+                   double *uv_out,
+                   size_t uv_capacity,
+                   struct SgFlattenReport *report);
 
 /**
  * An `SgMeshInfo` with `struct_size` set and everything else zero.
@@ -471,6 +1208,214 @@ int32_t sg_remesh(const double *xyz,
                   const struct SgRemeshParams *params,
                   struct SgMesh **out_mesh,
                   struct SgRemeshReport *report);
+
+/**
+ * The default structural parameters (H250x120x6x8, 6061-T6, 1 kN/m2, auto:6 hinged, m).
+ */
+struct SgStructureParams sg_structure_params_default(void);
+
+/**
+ * An `SgFrameResult` with `struct_size` set and everything else zero.
+ */
+struct SgFrameResult sg_frame_result_default(void);
+
+/**
+ * Analyses a triangle-mesh grid (its unique edges are the members) as a rigid-jointed space
+ * frame and fills `*out` with the summary. `xyz`: `3 * n_vertices` doubles (model units),
+ * `tri`: `3 * n_tri` vertex indices. Errors: mesh codes, `SG_ERR_FRAME_*`, `SG_ERR_SUPPORT_*`,
+ * `SG_ERR_TOO_FEW_SUPPORTS`, `SG_ERR_COLLINEAR_SUPPORTS`, `SG_ERR_SINGULAR_FRAME`.
+ */
+int32_t sg_frame_analyze_mesh(const double *xyz,
+                              size_t n_vertices,
+                              const uint32_t *tri,
+                              size_t n_tri,
+                              const struct SgStructureParams *params,
+                              struct SgFrameResult *out_result);
+
+/**
+ * Like `sg_frame_analyze_mesh` but keeps everything in a handle `*out_analysis` (free it with
+ * `sg_frame_analysis_free`).
+ */
+int32_t sg_frame_analysis_new(const double *xyz,
+                              size_t n_vertices,
+                              const uint32_t *tri,
+                              size_t n_tri,
+                              const struct SgStructureParams *params,
+                              struct SgFrameAnalysis **out_analysis);
+
+/**
+ * Frees an analysis; NULL is a no-op.
+ */
+void sg_frame_analysis_free(struct SgFrameAnalysis *analysis);
+
+/**
+ * The summary of an analysis.
+ */
+int32_t sg_frame_analysis_result(const struct SgFrameAnalysis *analysis,
+                                 struct SgFrameResult *out_result);
+
+/**
+ * Node displacements of the first load case, 6 doubles per node `[ux, uy, uz, rx, ry, rz]`
+ * (m, rad, global axes); count-then-copy, `capacity` and `*len` in doubles.
+ */
+int32_t sg_frame_analysis_displacements(const struct SgFrameAnalysis *analysis,
+                                        double *buf,
+                                        size_t capacity,
+                                        size_t *len);
+
+/**
+ * Member end forces of the first load case in local axes, 12 doubles per member
+ * `[N, Vy, Vz, T, My, Mz]` at node i then j (N, N m; forces of the nodes on the member, axial
+ * tension = the 7th value > 0); members in `sg_frame_analysis_members` order.
+ */
+int32_t sg_frame_analysis_member_forces(const struct SgFrameAnalysis *analysis,
+                                        double *buf,
+                                        size_t capacity,
+                                        size_t *len);
+
+/**
+ * The members' end nodes, 2 indices per member (the mesh's unique edges, sorted).
+ */
+int32_t sg_frame_analysis_members(const struct SgFrameAnalysis *analysis,
+                                  uint32_t *buf,
+                                  size_t capacity,
+                                  size_t *len);
+
+/**
+ * The buckling factors found, ascending (empty without a buckling analysis).
+ */
+int32_t sg_frame_analysis_buckling_factors(const struct SgFrameAnalysis *analysis,
+                                           double *buf,
+                                           size_t capacity,
+                                           size_t *len);
+
+/**
+ * The JSON report (UTF-8, NUL-terminated; `*len` counts the NUL), count-then-copy.
+ */
+int32_t sg_frame_analysis_report_json(const struct SgFrameAnalysis *analysis,
+                                      char *buf,
+                                      size_t capacity,
+                                      size_t *len);
+
+/**
+ * An `SgGridParams` with `struct_size` set and the defaults (length 1).
+ */
+struct SgGridParams sg_grid_params_default(void);
+
+/**
+ * An `SgGridMetrics` with `struct_size` set and everything else zero.
+ */
+struct SgGridMetrics sg_grid_metrics_default(void);
+
+/**
+ * Evaluates one grid on `surface` (lattice, snap, map back, smooth, metrics) and writes a new handle
+ * to `*out`. Errors: `SG_ERR_GRID_LENGTH` (l <= 0), `SG_ERR_NON_FINITE`, `SG_ERR_LATTICE_TOO_SMALL`
+ * (the message names counts that would cover), `SG_ERR_NO_FACE_SURVIVES`, `SG_ERR_ANCHOR_OFF_SURFACE`,
+ * `SG_ERR_GRID_TOPOLOGY`, `SG_ERR_INVALID_ARGUMENT`, `SG_ERR_TOO_LARGE`, `SG_ERR_NULL_POINTER`,
+ * `SG_ERR_STRUCT_SIZE`.
+ */
+int32_t sg_grid_new(const struct SgSurface *surface,
+                    const struct SgGridParams *params,
+                    struct SgGrid **out_grid);
+
+/**
+ * Releases a grid; `NULL` is a no-op.
+ */
+void sg_grid_free(struct SgGrid *grid);
+
+/**
+ * Copies node positions: `xyz` receives `3 * n_nodes` doubles (capacity in doubles); with `xyz`
+ * NULL only `*n_nodes` is written.
+ */
+int32_t sg_grid_nodes(const struct SgGrid *grid, double *xyz, size_t capacity, size_t *n_nodes);
+
+/**
+ * Copies triangles: `tri` receives `3 * n_tri` node indices (capacity in indices); with `tri` NULL
+ * only `*n_tri` is written.
+ */
+int32_t sg_grid_triangles(const struct SgGrid *grid, uint32_t *tri, size_t capacity, size_t *n_tri);
+
+/**
+ * Copies members (unique edges, `a < b`, sorted): `pairs` receives `2 * n_members` node indices
+ * (capacity in indices); with `pairs` NULL only `*n_members` is written.
+ */
+int32_t sg_grid_members(const struct SgGrid *grid,
+                        uint32_t *pairs,
+                        size_t capacity,
+                        size_t *n_members);
+
+/**
+ * Copies per-node boundary flags (`SG_NODE_INTERIOR` 0, `SG_NODE_BOUNDARY` 1, `SG_NODE_CORNER` 2),
+ * count-then-copy.
+ */
+int32_t sg_grid_node_flags(const struct SgGrid *grid,
+                           uint8_t *flags,
+                           size_t capacity,
+                           size_t *n_nodes);
+
+/**
+ * Copies per-node valences (members at each node), count-then-copy.
+ */
+int32_t sg_grid_valences(const struct SgGrid *grid,
+                         uint32_t *valences,
+                         size_t capacity,
+                         size_t *n_nodes);
+
+/**
+ * Fills `*metrics` with the grid's headline metrics.
+ */
+int32_t sg_grid_metrics(const struct SgGrid *grid, struct SgGridMetrics *metrics);
+
+/**
+ * The full report (lattice, smoothing, metrics) as UTF-8 JSON with a terminating NUL,
+ * count-then-copy: `*len` receives the size including the NUL; pass `buf = NULL` to query it.
+ */
+int32_t sg_grid_report_json(const struct SgGrid *grid, char *buf, size_t capacity, size_t *len);
+
+/**
+ * An `SgSurfaceParams` with `struct_size` set and the defaults.
+ */
+struct SgSurfaceParams sg_surface_params_default(void);
+
+/**
+ * Prepares the roof mesh (`xyz`: `3 * n_vertices` doubles, `tri`: `3 * n_tri` indices, normals up)
+ * for grid evaluations and writes a new handle to `*out`. The flat domain is the plan projection of
+ * the roof (valid for height-field roofs); the mesh is validated first.
+ * Errors: `SG_ERR_NULL_POINTER`, `SG_ERR_STRUCT_SIZE`, mesh validation codes, `SG_ERR_INVALID_ARGUMENT`
+ * (model unit not positive), `SG_ERR_NON_FINITE`.
+ */
+int32_t sg_surface_new(const double *xyz,
+                       size_t n_vertices,
+                       const uint32_t *tri,
+                       size_t n_tri,
+                       const struct SgSurfaceParams *params,
+                       struct SgSurface **out_surface);
+
+/**
+ * Releases a surface; `NULL` is a no-op. Grids made from it stay valid.
+ */
+void sg_surface_free(struct SgSurface *surface);
+
+/**
+ * Copies the surface mesh M2 the flattening was made on: `xyz` receives `3 * n_vertices` doubles,
+ * `tri` `3 * n_tri` indices (capacities in elements). With both buffers NULL only the counts are written.
+ */
+int32_t sg_surface_m2(const struct SgSurface *surface,
+                      double *xyz,
+                      size_t xyz_capacity,
+                      uint32_t *tri,
+                      size_t tri_capacity,
+                      size_t *n_vertices,
+                      size_t *n_tri);
+
+/**
+ * Copies the flat coordinates Mp of M2's vertices: `uv` receives `2 * n_vertices` doubles
+ * (capacity in doubles); with `uv` NULL only `*n_vertices` is written.
+ */
+int32_t sg_surface_uv(const struct SgSurface *surface,
+                      double *uv,
+                      size_t capacity,
+                      size_t *n_vertices);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -14,6 +14,7 @@ pub mod ffi;
 pub mod mesh;
 pub mod surfaces;
 // further pipeline stages (one module each) are declared below, in pipeline order
+pub mod flatten;
 // [stage modules]
 pub mod frame;
 pub mod genome;
@@ -26,6 +27,7 @@ pub mod surface;
 pub mod remesh;
 
 pub use error::{Error, Result};
+pub use flatten::{flatten, FlattenMode, FlattenOptions, FlattenReport, Flattening, Location};
 pub use mesh::{MeshInfo, Topology, TriMesh};
 // [stage re-exports]
 pub use remesh::{remesh, RemeshOptions, RemeshReport};
