@@ -22,9 +22,10 @@ pub mod grid;
 pub mod lattice;
 pub mod metrics;
 pub mod optimize;
+pub mod prepare;
+pub mod remesh;
 pub mod smooth;
 pub mod surface;
-pub mod remesh;
 
 pub use error::{Error, Result};
 pub use flatten::{flatten, FlattenMode, FlattenOptions, FlattenReport, Flattening, Location};

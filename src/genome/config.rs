@@ -38,7 +38,7 @@ pub struct PrepareConfig {
     pub remesh_length: Option<f64>,
     /// Remesh iterations; `None` = the remesher's default.
     #[serde(default)]
-    pub remesh_iterations: Option<usize>,
+    pub remesh_iterations: Option<u32>,
     /// `"isometric"` (default) or `"plan"`.
     #[serde(default)]
     pub flatten_mode: Option<String>,

@@ -12,11 +12,13 @@
 use super::config::{ConstraintConfig, GeneConfig, GeneTarget, ObjectiveKind, ProblemConfig, SurfaceSource};
 use super::shape::ShapeField;
 use crate::error::{Error, Result};
+use crate::flatten::FlattenMode;
 use crate::frame::{self, BucklingOptions, FrameResult, GridLoadCase, Material, Section, StructureOptions};
 use crate::frame::{SupportKind, SupportSpec};
 use crate::grid::{Grid, GridParams};
 use crate::mesh::{Point, SegmentBvh, TriMesh, TriangleBvh};
 use crate::optimize::{Evaluation, GeneKind, GeneSpec, Problem};
+use crate::prepare::PrepareOptions;
 use crate::smooth::SmoothOptions;
 use crate::surface::{GridReport, Surface, SurfaceOptions};
 use crate::surfaces;
@@ -101,6 +103,7 @@ pub struct GridProblem {
     m1: TriMesh,
     surface: Surface,
     surface_options: SurfaceOptions,
+    prepare: PrepareOptions,
     shape: Option<ShapeSetup>,
     structure: Option<StructureOptions>,
     base_params: GridParams,
@@ -132,7 +135,8 @@ impl GridProblem {
         let base_params = base_params(&config, builtin.map(|b| b.grid_length))?;
         let smallest_length = smallest_length(&genes, &roles, base_params.length);
         let surface_options = SurfaceOptions { model_unit_m, ..SurfaceOptions::default() };
-        let surface = prepare_surface(&m1, &surface_options, &config, smallest_length)?;
+        let prepare = prepare_options(&config, surface_options, smallest_length)?;
+        let (surface, _) = Surface::prepare(&m1, &prepare)?;
         let shape = shape_setup(&config.genes, &m1, &surface, base_params.length)?;
         let needs_frame = config.objectives.iter().any(|o| o.needs_frame())
             || config.constraints.iter().any(ConstraintConfig::needs_frame);
@@ -161,6 +165,7 @@ impl GridProblem {
             m1,
             surface,
             surface_options,
+            prepare,
             shape,
             structure,
             base_params,
@@ -250,7 +255,7 @@ impl GridProblem {
             })
             .collect();
         let m2 = TriMesh::new(m2_positions, self.surface.m2().triangles.clone());
-        Ok(Cow::Owned(reprepare_surface(m1, m2, &self.surface, &self.surface_options, &self.config)?))
+        Ok(Cow::Owned(Surface::flatten_parts(m1, m2, &self.prepare)?.0))
     }
 
     /// Builds the design of a gene vector (strictly checked).
@@ -499,28 +504,25 @@ fn smallest_length(genes: &[GeneSpec], roles: &[Role], fixed: f64) -> f64 {
     roles.iter().zip(genes).find(|(r, _)| **r == Role::Length).map_or(fixed, |(_, g)| g.min)
 }
 
-/// Prepares the undisplaced surface (remesh + flatten once).
-fn prepare_surface(
-    m1: &TriMesh,
-    options: &SurfaceOptions,
-    config: &ProblemConfig,
-    smallest_length: f64,
-) -> Result<Surface> {
-    let _ = (config, smallest_length);
-    Surface::plan_projection(m1.clone(), options)
-}
-
-/// Rebuilds the surface for a displaced M1 and M2 (same M2 connectivity, new flattening).
-fn reprepare_surface(
-    m1: TriMesh,
-    m2: TriMesh,
-    base: &Surface,
-    options: &SurfaceOptions,
-    config: &ProblemConfig,
-) -> Result<Surface> {
-    let _ = (base, config);
-    let uv = m2.positions.iter().map(|p| [p.x, p.y]).collect();
-    Surface::from_parts(m1, m2, uv, options)
+/// The preparation options of a configuration: remesh at the given length or a third of the
+/// smallest grid length, flatten in the given mode.
+fn prepare_options(config: &ProblemConfig, surface: SurfaceOptions, smallest_length: f64) -> Result<PrepareOptions> {
+    let p = &config.prepare;
+    let mut opts = PrepareOptions::for_grid_length(smallest_length, surface);
+    if let Some(l) = p.remesh_length {
+        opts.remesh_length = Some(l);
+    }
+    if let Some(n) = p.remesh_iterations {
+        opts.remesh_iterations = n;
+    }
+    opts.flatten.mode = match p.flatten_mode.as_deref() {
+        None | Some("isometric") => FlattenMode::Isometric,
+        Some("plan") => FlattenMode::Plan,
+        Some(other) => {
+            return Err(problem_error("prepare.flatten_mode", &format!("`{other}`: use \"isometric\" or \"plan\"")))
+        }
+    };
+    Ok(opts)
 }
 
 fn shape_setup(configs: &[GeneConfig], m1: &TriMesh, surface: &Surface, length: f64) -> Result<Option<ShapeSetup>> {

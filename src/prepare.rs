@@ -1,0 +1,129 @@
+//! Surface preparation, steps (1) and (2) of the method: remesh the user's mesh M1 into the
+//! isotropic M2, flatten M2 into Mp without folds, and build the [`Surface`] every grid evaluation
+//! reuses. Done once per roof (or once per shape design).
+
+use crate::error::{ensure_positive, Result};
+use crate::flatten::{flatten, FlattenMode, FlattenOptions, FlattenReport};
+use crate::mesh::TriMesh;
+use crate::remesh::{remesh, RemeshOptions, RemeshReport};
+use crate::surface::{Surface, SurfaceOptions};
+use serde::Serialize;
+use std::time::Instant;
+
+/// How to prepare a surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PrepareOptions {
+    /// Options of the prepared surface (model unit, corner angle, metric tolerances).
+    pub surface: SurfaceOptions,
+    /// Remesh target length L (model units); `None` skips the remesh (M2 = M1, for meshes that are
+    /// already isotropic).
+    pub remesh_length: Option<f64>,
+    /// Remesh iterations.
+    pub remesh_iterations: u32,
+    /// Flattening options (mode, iterations, distortion limits).
+    pub flatten: FlattenOptions,
+}
+
+impl PrepareOptions {
+    /// The defaults for grids of member length `grid_length`: remesh at `grid_length / 3` (three
+    /// M2 triangles per grid member keep the barycentric map back accurate), 10 iterations,
+    /// isometric flattening.
+    pub fn for_grid_length(grid_length: f64, surface: SurfaceOptions) -> Self {
+        PrepareOptions {
+            surface,
+            remesh_length: Some(grid_length / 3.0),
+            remesh_iterations: RemeshOptions::DEFAULT_ITERATIONS,
+            flatten: FlattenOptions::default(),
+        }
+    }
+
+    /// The same options with flattening mode `mode`.
+    pub fn with_flatten_mode(mut self, mode: FlattenMode) -> Self {
+        self.flatten.mode = mode;
+        self
+    }
+}
+
+/// What preparation did.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PrepareReport {
+    /// The remesh (absent when skipped).
+    pub remesh: Option<RemeshReport>,
+    /// The flattening.
+    pub flatten: FlattenReport,
+    /// Wall-clock seconds of the whole preparation.
+    pub seconds: f64,
+}
+
+impl Surface {
+    /// Prepares `m1`: remesh (M2), flatten (Mp), and the indices of [`Surface::from_parts`].
+    ///
+    /// # Errors
+    /// The remesher's, the flattening's and the surface's errors, each naming its cause; a
+    /// non-positive or NaN remesh length.
+    pub fn prepare(m1: &TriMesh, opts: &PrepareOptions) -> Result<(Surface, PrepareReport)> {
+        let clock = Instant::now();
+        let (m2, remesh_report) = match opts.remesh_length {
+            Some(length) => {
+                ensure_positive("remesh_length", length)?;
+                let ro = RemeshOptions {
+                    iterations: opts.remesh_iterations,
+                    feature_angle_deg: opts.surface.feature_angle_deg,
+                    ..RemeshOptions::new(length)
+                };
+                let (m2, report) = remesh(m1, &ro)?;
+                (m2, Some(report))
+            }
+            None => (m1.clone(), None),
+        };
+        let (surface, flatten_report) = Surface::flatten_parts(m1.clone(), m2, opts)?;
+        Ok((
+            surface,
+            PrepareReport { remesh: remesh_report, flatten: flatten_report, seconds: clock.elapsed().as_secs_f64() },
+        ))
+    }
+
+    /// Flattens a given M2 (on M1) and builds the surface: the step shape designs repeat, since a
+    /// displaced roof keeps its M2 connectivity.
+    ///
+    /// # Errors
+    /// The flattening's and the surface's errors.
+    pub fn flatten_parts(m1: TriMesh, m2: TriMesh, opts: &PrepareOptions) -> Result<(Surface, FlattenReport)> {
+        let (flat, report) = flatten(&m2, &opts.flatten)?;
+        let uv = flat.uv().to_vec();
+        Ok((Surface::from_parts(m1, m2, uv, &opts.surface)?, report))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::GridParams;
+
+    #[test]
+    fn prepared_case_study_gives_a_regular_grid() {
+        let s = crate::surfaces::builtin_cached("case-study").unwrap();
+        let opts = PrepareOptions::for_grid_length(
+            s.grid_length,
+            SurfaceOptions { model_unit_m: s.model_unit_m, ..SurfaceOptions::default() },
+        );
+        let (surface, report) = Surface::prepare(&s.mesh, &opts).unwrap();
+        assert_eq!(report.flatten.flipped_triangles, 0);
+        let remesh = report.remesh.unwrap();
+        assert!(remesh.quality.edge_length_cov < 0.15, "{:?}", remesh.quality);
+        let (grid, grid_report) = surface.grid(&GridParams::with_length(s.grid_length)).unwrap();
+        assert!(grid.n_nodes() > 100);
+        assert!(grid_report.metrics.nodes.irregular_interior.is_empty());
+        assert!(grid_report.metrics.triangles.min_angle_deg >= 20.0);
+    }
+
+    #[test]
+    fn bad_remesh_length_is_an_error() {
+        let s = crate::surfaces::builtin_cached("dome").unwrap();
+        let mut opts = PrepareOptions::for_grid_length(1.8, SurfaceOptions::default());
+        opts.remesh_length = Some(f64::NAN);
+        assert!(Surface::prepare(&s.mesh, &opts).is_err());
+        opts.remesh_length = Some(-1.0);
+        assert!(Surface::prepare(&s.mesh, &opts).is_err());
+    }
+}
