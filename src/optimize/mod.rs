@@ -13,20 +13,25 @@
 
 pub mod benchmarks;
 pub mod dominance;
+mod generation;
 pub mod history;
 pub mod hypervolume;
 mod nsga2;
 mod operators;
+mod options;
 pub mod output;
 pub mod picks;
 pub mod problem;
 pub mod progress;
+mod report;
 pub mod rng;
 pub mod svg;
 
 pub use history::{History, Record};
 pub use hypervolume::hypervolume;
-pub use nsga2::{optimize, resume, GenerationStats, OptimizeOptions, Progress, RunResult, StopReason};
+pub use nsga2::{optimize, resume};
 pub use operators::TournamentRule;
+pub use options::OptimizeOptions;
 pub use picks::{pick_designs, Pick, PickReason};
 pub use problem::{evaluate_batch, EvalStatus, Evaluation, GeneKind, GeneSpec, Problem};
+pub use report::{GenerationStats, Progress, RunResult, StopReason};

@@ -5,9 +5,10 @@
 
 use crate::error::{Error, Result};
 use crate::optimize::history::History;
-use crate::optimize::nsga2::{OptimizeOptions, RunResult};
+use crate::optimize::options::OptimizeOptions;
 use crate::optimize::picks::Pick;
 use crate::optimize::problem::{EvalStatus, Problem};
+use crate::optimize::report::RunResult;
 use crate::optimize::svg::pareto_svg;
 use serde_json::{json, Value};
 use std::path::Path;

@@ -1,7 +1,7 @@
 //! A one-line terminal progress bar for optimisation runs, drawn on stderr only when stderr is a terminal
 //! (so logs and pipes stay clean): generation, a bar, evaluations per second, hypervolume and ETA.
 
-use crate::optimize::nsga2::Progress;
+use crate::optimize::report::Progress;
 use std::io::{IsTerminal, Write};
 use std::time::{Duration, Instant};
 

@@ -2,9 +2,9 @@
 //! front in blue joined in first-objective order, the picks circled and labelled (A1, A2, ...). With more
 //! than two objectives the picture is the projection on the first two.
 
-use crate::optimize::nsga2::RunResult;
 use crate::optimize::picks::Pick;
 use crate::optimize::problem::EvalStatus;
+use crate::optimize::report::RunResult;
 use std::fmt::Write;
 
 const WIDTH: f64 = 720.0;

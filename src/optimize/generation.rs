@@ -1,0 +1,158 @@
+//! One NSGA-II generation's parts: the initial sampling, mating with duplicate elimination (after
+//! quantisation) and environmental selection (constrained rank, then crowding distance).
+
+use crate::optimize::dominance::{crowding_distance, non_dominated_sort};
+use crate::optimize::history::History;
+use crate::optimize::operators::{polynomial_mutation, sbx, select_parents, Contestant, TournamentRule, Variation};
+use crate::optimize::problem::{quantise_genes, GeneSpec};
+use crate::optimize::rng::Rng;
+use std::collections::HashSet;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// How many mating (or sampling) rounds may be spent refilling children lost to duplicate elimination,
+/// as pymoo's `n_max_iterations`.
+pub(crate) const MAX_MATING_ROUNDS: usize = 100;
+
+/// A population member: a history record with its survival attributes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Member {
+    pub record: usize,
+    pub violation: f64,
+    pub rank: usize,
+    pub crowding: f64,
+}
+
+/// Bit pattern of a quantised gene vector, for exact duplicate detection.
+pub(crate) fn key(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+/// A fast non-cryptographic hasher for gene keys (multiply–xorshift per 8 bytes; the set is only used for
+/// membership, never iterated, so its order cannot leak into results).
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        let h = self.0 ^ (self.0 >> 32);
+        h.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x517C_C1B7_2722_0A95);
+    }
+}
+
+/// An empty set of gene keys with room for `capacity` keys.
+fn key_set(capacity: usize) -> HashSet<Vec<u64>, BuildHasherDefault<KeyHasher>> {
+    HashSet::with_capacity_and_hasher(capacity, BuildHasherDefault::default())
+}
+
+/// Draws one uniform design: continuous genes uniformly in their bounds, stepped genes uniformly among
+/// their grid values.
+fn random_design(genes: &[GeneSpec], rng: &mut Rng) -> Vec<f64> {
+    genes
+        .iter()
+        .map(|g| match g.effective_step() {
+            Some(step) => {
+                let k_max = ((g.max - g.min) / step + 1e-9).floor() as usize;
+                g.quantise(g.min + rng.below(k_max + 1) as f64 * step)
+            }
+            None => g.quantise(g.min + rng.uniform() * (g.max - g.min)),
+        })
+        .collect()
+}
+
+/// The initial population: `n` unique uniform designs (fewer if the gene space is smaller).
+pub(crate) fn sample_initial(genes: &[GeneSpec], n: usize, rng: &mut Rng) -> Vec<Vec<f64>> {
+    let mut seen = key_set(2 * n);
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..MAX_MATING_ROUNDS {
+        let need = n - out.len();
+        if need == 0 {
+            break;
+        }
+        for _ in 0..need {
+            let x = random_design(genes, rng);
+            if seen.insert(key(&x)) {
+                out.push(x);
+            }
+        }
+    }
+    out
+}
+
+/// Children of `population` for one generation: up to `n` quantised designs, unique among themselves and
+/// new to the population.
+pub(crate) fn make_offspring(
+    genes: &[GeneSpec],
+    history: &History,
+    population: &[Member],
+    n: usize,
+    variation: &Variation,
+    rule: TournamentRule,
+    rng: &mut Rng,
+) -> Vec<Vec<f64>> {
+    let contestants: Vec<Contestant> = population
+        .iter()
+        .map(|m| Contestant {
+            objectives: &history.records[m.record].evaluation.objectives,
+            violation: m.violation,
+            rank: m.rank,
+            crowding: m.crowding,
+        })
+        .collect();
+    let mut seen = key_set(population.len() + 2 * n);
+    seen.extend(population.iter().map(|m| key(&history.records[m.record].genes)));
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..MAX_MATING_ROUNDS {
+        let need = n - out.len();
+        if need == 0 {
+            break;
+        }
+        for (a, b) in select_parents(&contestants, need.div_ceil(2), rule, rng) {
+            let (pa, pb) = (&history.records[population[a].record].genes, &history.records[population[b].record].genes);
+            let (c1, c2) = sbx(genes, pa, pb, variation, rng);
+            for mut child in [c1, c2] {
+                polynomial_mutation(genes, &mut child, variation, rng);
+                quantise_genes(genes, &mut child);
+                if out.len() < n && seen.insert(key(&child)) {
+                    out.push(child);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Environmental selection: the best `n` of `pool` (history indices) by constrained rank, then crowding.
+pub(crate) fn survive(history: &History, pool: &[usize], n: usize) -> Vec<Member> {
+    let objectives: Vec<&[f64]> = pool.iter().map(|&r| history.records[r].evaluation.objectives.as_slice()).collect();
+    let violations: Vec<f64> = pool.iter().map(|&r| history.records[r].evaluation.violation()).collect();
+    let mut survivors = Vec::with_capacity(n);
+    for (rank, front) in non_dominated_sort(&objectives, &violations).into_iter().enumerate() {
+        let crowding =
+            if violations[front[0]] == 0.0 { crowding_distance(&objectives, &front) } else { vec![0.0; front.len()] };
+        let mut members: Vec<(usize, f64)> = front.into_iter().zip(crowding).collect();
+        if survivors.len() + members.len() > n {
+            members.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+            members.truncate(n - survivors.len());
+        }
+        survivors.extend(members.into_iter().map(|(i, crowding)| Member {
+            record: pool[i],
+            violation: violations[i],
+            rank,
+            crowding,
+        }));
+        if survivors.len() >= n {
+            break;
+        }
+    }
+    survivors
+}
