@@ -7,7 +7,7 @@ use shellgrid::optimize::output::{front_json, front_table, write_run};
 use shellgrid::optimize::rng::Rng;
 use shellgrid::optimize::{
     evaluate_batch, hypervolume, optimize, pick_designs, resume, EvalStatus, Evaluation, GeneSpec, History,
-    OptimizeOptions, Problem, RunResult, StopReason,
+    OptimizeOptions, Problem, RunResult, StopReason, TournamentRule,
 };
 use shellgrid::Error;
 use std::ops::ControlFlow;
@@ -500,6 +500,21 @@ fn mean_hypervolume_matches_pymoo_at_the_same_budget() {
         // 5-seed mean is about a third of that, so 1% of the value is a fair "not worse than pymoo".
         assert!(mean >= pymoo * 0.99, "{name}: mean HV {mean} ({hv:?}) below pymoo's {pymoo}");
     }
+    // Deb's crowded-comparison tournament (rank, then crowding) does as well on ZDT1.
+    let zdt1 = benchmark("zdt1").unwrap();
+    let mean = (1..=5)
+        .map(|seed| {
+            let opts = OptimizeOptions {
+                seed,
+                tournament: TournamentRule::RankThenCrowding,
+                reference_point: Some(vec![1.1; 2]),
+                ..Default::default()
+            };
+            optimize(zdt1.as_ref(), &opts, go).unwrap().final_hypervolume().unwrap()
+        })
+        .sum::<f64>()
+        / 5.0;
+    assert!(mean >= 0.84873 * 0.99, "rank tournament: mean HV {mean}");
 }
 
 // ---- CLI --------------------------------------------------------------------------------------------

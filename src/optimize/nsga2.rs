@@ -56,7 +56,8 @@ where
 
 /// Continues a run from its saved `history` (e.g. read back with [`History::from_csv`]) with the same
 /// problem and options (a larger `generations` or budget extends it). The result equals that of one
-/// uninterrupted run with `opts`: the history's evaluations are reused, not repeated.
+/// uninterrupted run with `opts`: the history's evaluations are reused, not repeated. `progress` is called
+/// only for generations that evaluate something new; the time limit counts from this call.
 ///
 /// Errors: those of [`optimize`], and [`Error::ResumeMismatch`] when the history's names differ from the
 /// problem's or its designs are not those these options generate (another seed, population or operator
