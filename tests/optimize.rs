@@ -360,6 +360,37 @@ fn a_tiny_gene_space_is_exhausted_without_error() {
     assert_eq!(result.stop_reason, StopReason::Exhausted);
 }
 
+/// Single objective: the sphere function around 0.3.
+struct Sphere(Vec<GeneSpec>, Vec<String>);
+
+impl Problem for Sphere {
+    fn genes(&self) -> &[GeneSpec] {
+        &self.0
+    }
+    fn objective_names(&self) -> &[String] {
+        &self.1
+    }
+    fn constraint_names(&self) -> &[String] {
+        &[]
+    }
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        Evaluation::ok(vec![x.iter().map(|v| (v - 0.3) * (v - 0.3)).sum()], vec![])
+    }
+}
+
+#[test]
+fn a_single_objective_converges_and_outputs_still_work() {
+    let problem = Sphere((0..5).map(|i| GeneSpec::real(format!("x{i}"), -1.0, 1.0)).collect(), vec!["f".into()]);
+    let opts = OptimizeOptions { population: 30, generations: 60, ..Default::default() };
+    let result = optimize(&problem, &opts, go).unwrap();
+    assert_eq!(result.front.len(), 1);
+    let best = result.front_records().next().unwrap().evaluation.objectives[0];
+    assert!(best < 1e-3, "best {best}");
+    let picks = pick_designs(&result.front_objectives(), 8);
+    assert_eq!(picks.len(), 1);
+    assert!(shellgrid::optimize::svg::pareto_svg(&result, &picks).contains(">A1</text>"));
+}
+
 // ---- bad input, options, cancel ----------------------------------------------------------------------
 
 #[test]
