@@ -465,6 +465,11 @@ fn batch_evaluation_is_ordered_and_checks_lengths() {
     }
     assert_eq!(evals[50].status, EvalStatus::Invalid);
     assert!(evals[50].message.contains("1 values"));
+    // A slow problem switches to the parallel path part-way; order and values are unchanged.
+    let slow = Slow(Zdt::new(ZdtVariant::Zdt1, 3).unwrap());
+    let slow_evals = pool.install(|| evaluate_batch(&slow, &rows));
+    assert_eq!(slow_evals[..50], evals[..50]);
+    assert_eq!(slow_evals[50].message, evals[50].message);
 }
 
 // ---- outputs ----------------------------------------------------------------------------------------

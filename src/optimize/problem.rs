@@ -239,16 +239,17 @@ pub fn quantise_genes(genes: &[GeneSpec], x: &mut [f64]) {
     }
 }
 
-/// Below this estimated batch time the batch runs on the calling thread: waking rayon's workers costs
-/// tens of microseconds, more than a batch of sub-microsecond benchmark evaluations.
-const SEQUENTIAL_BATCH_BELOW: std::time::Duration = std::time::Duration::from_micros(200);
+/// Rows are evaluated on the calling thread until this much time has passed, then the rest in parallel:
+/// waking rayon's workers costs tens of microseconds, more than a whole batch of sub-microsecond
+/// benchmark evaluations, while an expensive batch loses at most this much plus one evaluation.
+const SEQUENTIAL_START: std::time::Duration = std::time::Duration::from_micros(200);
 
 /// Evaluates many gene vectors in parallel (rayon). Rows are evaluated independently and returned in
 /// input order, so the result does not depend on the number of threads. Each evaluation is checked
 /// against the problem's declared counts (see [`Evaluation::violation`]); a panic inside
-/// [`Problem::evaluate`] is caught and reported as an invalid design. The first row is evaluated alone
-/// and timed: when the whole batch would take under 0.2 ms at that rate, the rest runs sequentially too
-/// (same results, less overhead).
+/// [`Problem::evaluate`] is caught and reported as an invalid design. The first rows run on the calling
+/// thread for up to 0.2 ms, the remaining ones in parallel (same results, less overhead for cheap
+/// problems).
 pub fn evaluate_batch<P: Problem + ?Sized>(problem: &P, rows: &[Vec<f64>]) -> Vec<Evaluation> {
     let n_obj = problem.objective_names().len();
     let n_con = problem.constraint_names().len();
@@ -262,17 +263,15 @@ pub fn evaluate_batch<P: Problem + ?Sized>(problem: &P, rows: &[Vec<f64>]) -> Ve
             Err(_) => Evaluation::invalid(n_obj, n_con, "the problem panicked while evaluating this design"),
         }
     };
-    let Some((first, rest)) = rows.split_first() else {
-        return Vec::new();
-    };
     let start = std::time::Instant::now();
+    let parallel = rayon::current_num_threads() > 1;
     let mut out = Vec::with_capacity(rows.len());
-    out.push(evaluate_one(first));
-    let batch_estimate = start.elapsed() * rows.len() as u32;
-    if batch_estimate < SEQUENTIAL_BATCH_BELOW || rayon::current_num_threads() == 1 {
-        out.extend(rest.iter().map(evaluate_one));
-    } else {
-        out.par_extend(rest.par_iter().map(evaluate_one));
+    for (i, x) in rows.iter().enumerate() {
+        if parallel && start.elapsed() >= SEQUENTIAL_START {
+            out.par_extend(rows[i..].par_iter().map(evaluate_one));
+            break;
+        }
+        out.push(evaluate_one(x));
     }
     out
 }
