@@ -1,6 +1,8 @@
 //! `pareto.svg`: a scatter of the first two objectives: every valid evaluation of the history in grey, the
-//! front in blue joined in first-objective order, the picks circled and labelled (A1, A2, ...). With more
-//! than two objectives the picture is the projection on the first two.
+//! front in blue joined in first-objective order, the picks circled and labelled (A1, A2, ...). The axes
+//! reach at most two front widths beyond the front, so outliers (a bad design's huge strain energy) cannot
+//! squash it; evaluations beyond are drawn on the plot's edge. With more than two objectives the picture is
+//! the projection on the first two.
 
 use crate::optimize::picks::Pick;
 use crate::optimize::problem::EvalStatus;
@@ -13,6 +15,8 @@ const LEFT: f64 = 80.0;
 const RIGHT: f64 = 24.0;
 const TOP: f64 = 36.0;
 const BOTTOM: f64 = 60.0;
+/// How many front widths the axes may extend beyond the front.
+const FOCUS: f64 = 2.0;
 
 /// About five (4 to 12) "nice" tick values (1, 2 or 5 times a power of ten) covering `[lo, hi]`.
 fn ticks(lo: f64, hi: f64) -> Vec<f64> {
@@ -59,6 +63,28 @@ pub fn pareto_svg(result: &RunResult, picks: &[Pick]) -> String {
     if valid.is_empty() {
         (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
     }
+    // Keep the front readable: the axes extend at most FOCUS front-widths beyond the front; evaluations
+    // further out are drawn clamped to the plot's edge (and counted in the caption).
+    let front_points: Vec<(f64, f64)> =
+        result.front.iter().map(|&i| point(i)).filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+    if !front_points.is_empty() {
+        let (mut fx0, mut fx1, mut fy0, mut fy1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for &(x, y) in &front_points {
+            (fx0, fx1, fy0, fy1) = (fx0.min(x), fx1.max(x), fy0.min(y), fy1.max(y));
+        }
+        let focus = |lo: f64, hi: f64, flo: f64, fhi: f64| {
+            let span = (fhi - flo).max(1e-9 * fhi.abs().max(1.0));
+            (lo.max(flo - FOCUS * span), hi.min(fhi + FOCUS * span))
+        };
+        ((x0, x1), (y0, y1)) = (focus(x0, x1, fx0, fx1), focus(y0, y1, fy0, fy1));
+    }
+    let clamped = valid
+        .iter()
+        .filter(|&&i| {
+            let (x, y) = point(i);
+            x < x0 || x > x1 || y < y0 || y > y1
+        })
+        .count();
     let pad = |lo: f64, hi: f64| {
         let span = if hi > lo { hi - lo } else { lo.abs().max(1.0) };
         (lo - 0.04 * span, hi + 0.04 * span)
@@ -114,15 +140,16 @@ pub fn pareto_svg(result: &RunResult, picks: &[Pick]) -> String {
     );
     let _ = writeln!(
         s,
-        r#"<text x="{LEFT}" y="22" font-size="13">{} evaluations (grey), front of {} (blue), picks A1..A{}</text>"#,
+        r#"<text x="{LEFT}" y="22" font-size="13">{} evaluations (grey{}), front of {} (blue), picks A1..A{}</text>"#,
         valid.len(),
+        if clamped > 0 { format!("; {clamped} off-scale, on the edge") } else { String::new() },
         result.front.len(),
         picks.len()
     );
     let _ = writeln!(s, r##"<g fill="#bbb">"##);
     for &i in &valid {
         let (x, y) = point(i);
-        let _ = writeln!(s, r#"<circle cx="{:.1}" cy="{:.1}" r="1.8"/>"#, sx(x), sy(y));
+        let _ = writeln!(s, r#"<circle cx="{:.1}" cy="{:.1}" r="1.8"/>"#, sx(x.clamp(x0, x1)), sy(y.clamp(y0, y1)));
     }
     let _ = writeln!(s, "</g>");
     let mut front: Vec<(f64, f64)> =
