@@ -634,3 +634,21 @@ fn cli_resume_continues_a_saved_run_exactly() {
     assert_eq!(wrong.status.code(), Some(2));
     std::fs::remove_dir_all(&base).unwrap();
 }
+
+#[test]
+fn pareto_svg_keeps_every_point_inside_the_plot() {
+    let problem = Zdt::new(ZdtVariant::Zdt1, 30).unwrap();
+    let opts = OptimizeOptions { population: 50, generations: 60, ..small(2) };
+    let result = optimize(&problem, &opts, go).unwrap();
+    let svg = shellgrid::optimize::svg::pareto_svg(&result, &pick_designs(&result.front_objectives(), 8));
+    assert!(svg.contains("off-scale, on the edge"), "the early generations lie far above the front");
+    // Plot rectangle: x in [80, 696], y in [36, 480] (see svg.rs).
+    for circle in svg.split("<circle ").skip(1) {
+        let attr = |name: &str| -> f64 {
+            let start = circle.find(&format!("{name}=\"")).unwrap() + name.len() + 2;
+            circle[start..].split('"').next().unwrap().parse().unwrap()
+        };
+        let (cx, cy) = (attr("cx"), attr("cy"));
+        assert!((80.0..=696.0).contains(&cx) && (36.0..=480.0).contains(&cy), "circle at {cx}, {cy}");
+    }
+}
