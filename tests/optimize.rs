@@ -7,7 +7,7 @@ use shellgrid::optimize::output::{front_json, front_table, write_run};
 use shellgrid::optimize::rng::Rng;
 use shellgrid::optimize::{
     evaluate_batch, hypervolume, optimize, pick_designs, resume, EvalStatus, Evaluation, GeneSpec, History,
-    OptimizeOptions, Problem, RunResult, StopReason,
+    OptimizeOptions, Problem, RunResult, StopReason, TournamentRule,
 };
 use shellgrid::Error;
 use std::ops::ControlFlow;
@@ -360,6 +360,37 @@ fn a_tiny_gene_space_is_exhausted_without_error() {
     assert_eq!(result.stop_reason, StopReason::Exhausted);
 }
 
+/// Single objective: the sphere function around 0.3.
+struct Sphere(Vec<GeneSpec>, Vec<String>);
+
+impl Problem for Sphere {
+    fn genes(&self) -> &[GeneSpec] {
+        &self.0
+    }
+    fn objective_names(&self) -> &[String] {
+        &self.1
+    }
+    fn constraint_names(&self) -> &[String] {
+        &[]
+    }
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        Evaluation::ok(vec![x.iter().map(|v| (v - 0.3) * (v - 0.3)).sum()], vec![])
+    }
+}
+
+#[test]
+fn a_single_objective_converges_and_outputs_still_work() {
+    let problem = Sphere((0..5).map(|i| GeneSpec::real(format!("x{i}"), -1.0, 1.0)).collect(), vec!["f".into()]);
+    let opts = OptimizeOptions { population: 30, generations: 60, ..Default::default() };
+    let result = optimize(&problem, &opts, go).unwrap();
+    assert_eq!(result.front.len(), 1);
+    let best = result.front_records().next().unwrap().evaluation.objectives[0];
+    assert!(best < 1e-3, "best {best}");
+    let picks = pick_designs(&result.front_objectives(), 8);
+    assert_eq!(picks.len(), 1);
+    assert!(shellgrid::optimize::svg::pareto_svg(&result, &picks).contains(">A1</text>"));
+}
+
 // ---- bad input, options, cancel ----------------------------------------------------------------------
 
 #[test]
@@ -434,6 +465,11 @@ fn batch_evaluation_is_ordered_and_checks_lengths() {
     }
     assert_eq!(evals[50].status, EvalStatus::Invalid);
     assert!(evals[50].message.contains("1 values"));
+    // A slow problem switches to the parallel path part-way; order and values are unchanged.
+    let slow = Slow(Zdt::new(ZdtVariant::Zdt1, 3).unwrap());
+    let slow_evals = pool.install(|| evaluate_batch(&slow, &rows));
+    assert_eq!(slow_evals[..50], evals[..50]);
+    assert_eq!(slow_evals[50].message, evals[50].message);
 }
 
 // ---- outputs ----------------------------------------------------------------------------------------
@@ -500,6 +536,21 @@ fn mean_hypervolume_matches_pymoo_at_the_same_budget() {
         // 5-seed mean is about a third of that, so 1% of the value is a fair "not worse than pymoo".
         assert!(mean >= pymoo * 0.99, "{name}: mean HV {mean} ({hv:?}) below pymoo's {pymoo}");
     }
+    // Deb's crowded-comparison tournament (rank, then crowding) does as well on ZDT1.
+    let zdt1 = benchmark("zdt1").unwrap();
+    let mean = (1..=5)
+        .map(|seed| {
+            let opts = OptimizeOptions {
+                seed,
+                tournament: TournamentRule::RankThenCrowding,
+                reference_point: Some(vec![1.1; 2]),
+                ..Default::default()
+            };
+            optimize(zdt1.as_ref(), &opts, go).unwrap().final_hypervolume().unwrap()
+        })
+        .sum::<f64>()
+        / 5.0;
+    assert!(mean >= 0.84873 * 0.99, "rank tournament: mean HV {mean}");
 }
 
 // ---- CLI --------------------------------------------------------------------------------------------
@@ -582,4 +633,22 @@ fn cli_resume_continues_a_saved_run_exactly() {
         std::process::Command::new(exe).args(["optimize", "--benchmark", "zdt1", "--resume", p]).output().unwrap();
     assert_eq!(wrong.status.code(), Some(2));
     std::fs::remove_dir_all(&base).unwrap();
+}
+
+#[test]
+fn pareto_svg_keeps_every_point_inside_the_plot() {
+    let problem = Zdt::new(ZdtVariant::Zdt1, 30).unwrap();
+    let opts = OptimizeOptions { population: 50, generations: 60, ..small(2) };
+    let result = optimize(&problem, &opts, go).unwrap();
+    let svg = shellgrid::optimize::svg::pareto_svg(&result, &pick_designs(&result.front_objectives(), 8));
+    assert!(svg.contains("off-scale, on the edge"), "the early generations lie far above the front");
+    // Plot rectangle: x in [80, 696], y in [36, 480] (see svg.rs).
+    for circle in svg.split("<circle ").skip(1) {
+        let attr = |name: &str| -> f64 {
+            let start = circle.find(&format!("{name}=\"")).unwrap() + name.len() + 2;
+            circle[start..].split('"').next().unwrap().parse().unwrap()
+        };
+        let (cx, cy) = (attr("cx"), attr("cy"));
+        assert!((80.0..=696.0).contains(&cx) && (36.0..=480.0).contains(&cy), "circle at {cx}, {cy}");
+    }
 }
