@@ -1,13 +1,15 @@
-//! `shellgrid optimize`: NSGA-II on a built-in benchmark (the gridshell genome's `CONFIG.json` form joins
-//! these arguments as an optional positional argument that conflicts with `--benchmark`).
+//! `shellgrid optimize`: NSGA-II on a gridshell problem (`CONFIG.json`, see `shellgrid genes`) or on a
+//! built-in benchmark (`--benchmark`). For a gridshell problem every picked design (A1..A8) is also
+//! written as OBJ (faces and members) and plan / axonometric SVG.
 
-use crate::common::CliResult;
+use crate::common::{load_problem, CliResult};
 use clap::builder::PossibleValuesParser;
 use serde_json::json;
+use shellgrid::genome::GridProblem;
 use shellgrid::optimize::benchmarks::{benchmark, benchmark_names};
 use shellgrid::optimize::output::{front_table, read_run, write_run};
 use shellgrid::optimize::progress::ProgressBar;
-use shellgrid::optimize::{optimize, pick_designs, resume, OptimizeOptions, Progress};
+use shellgrid::optimize::{optimize, pick_designs, resume, OptimizeOptions, Pick, Problem, Progress, RunResult};
 use shellgrid::Error;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -18,8 +20,11 @@ const PICKS: usize = 8;
 /// Multi-objective optimisation with NSGA-II.
 #[derive(clap::Args)]
 pub struct Args {
+    /// The gridshell problem configuration (JSON), e.g. examples/case_study.json.
+    #[arg(required_unless_present = "benchmark", conflicts_with = "benchmark")]
+    pub config: Option<PathBuf>,
     /// Built-in benchmark problem (hypervolume reference point 1.1 per objective).
-    #[arg(long, required = true, value_parser = PossibleValuesParser::new(benchmark_names().iter().copied()))]
+    #[arg(long, value_parser = PossibleValuesParser::new(benchmark_names().iter().copied()))]
     pub benchmark: Option<String>,
     /// Seed of the random streams (same seed, same result, on any number of threads) [default: 1].
     #[arg(long)]
@@ -54,15 +59,25 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: Args) -> CliResult {
-    let name = args.benchmark.clone().unwrap_or_default();
-    let problem = benchmark(&name)?;
+    let (name, problem, grid_problem) = match (&args.config, &args.benchmark) {
+        (Some(config), _) => {
+            let p = std::sync::Arc::new(load_problem(config)?);
+            let dynamic: std::sync::Arc<dyn Problem + Send> = p.clone();
+            (config.display().to_string(), dynamic, Some(p))
+        }
+        (None, b) => {
+            let name = b.clone().unwrap_or_default();
+            (name.clone(), std::sync::Arc::from(benchmark(&name)?), None)
+        }
+    };
     let n_obj = problem.objective_names().len();
+    let default_reference = if grid_problem.is_some() { None } else { Some(vec![1.1; n_obj]) };
     let (base, previous) = match &args.resume {
         Some(dir) => {
             let (opts, history) = read_run(dir, problem.as_ref())?;
             (opts, Some(history))
         }
-        None => (OptimizeOptions { reference_point: Some(vec![1.1; n_obj]), ..OptimizeOptions::default() }, None),
+        None => (OptimizeOptions { reference_point: default_reference, ..OptimizeOptions::default() }, None),
     };
     let opts = OptimizeOptions {
         population: args.population.unwrap_or(base.population),
@@ -96,11 +111,14 @@ pub fn run(args: Args) -> CliResult {
     let picks = pick_designs(&result.front_objectives(), PICKS);
     if let Some(dir) = &output {
         write_run(dir, problem.as_ref(), &opts, &result, &picks)?;
+        if let Some(gp) = &grid_problem {
+            write_pick_designs(dir, gp, &result, &picks)?;
+        }
     }
     let hv = result.final_hypervolume().unwrap_or(0.0);
     if args.json {
         let summary = json!({
-            "benchmark": name,
+            "problem": name,
             "seed": opts.seed,
             "population": opts.population,
             "generations": result.generations.len(),
@@ -117,7 +135,7 @@ pub fn run(args: Args) -> CliResult {
             print!("{}", front_table(problem.as_ref(), &result, &picks));
         }
         println!(
-            "benchmark {name}: population {}, {} generations, seed {}",
+            "{name}: population {}, {} generations, seed {}",
             opts.population,
             result.generations.len(),
             opts.seed
@@ -131,6 +149,24 @@ pub fn run(args: Args) -> CliResult {
         );
         if let Some(dir) = &output {
             println!("wrote pareto.csv, history.csv, front.json, pareto.svg to {}", dir.display());
+        }
+    }
+    Ok(())
+}
+
+/// Writes every pick's grid: `A1.obj` (faces and members), `A1_plan.svg`, `A1_axonometric.svg`.
+fn write_pick_designs(dir: &std::path::Path, problem: &GridProblem, result: &RunResult, picks: &[Pick]) -> CliResult {
+    use shellgrid::grid::{svg, write};
+    for pick in picks {
+        let record = &result.history.records[result.front[pick.index]];
+        let design = problem.decode(&record.genes)?;
+        let title = format!("{}: genes {:?}, objectives {:?}", pick.label, record.genes, record.evaluation.objectives);
+        write::write_obj(&design.grid, &dir.join(format!("{}.obj", pick.label)), true)?;
+        for (view, suffix) in [(svg::View::Plan, "plan"), (svg::View::Axonometric, "axonometric")] {
+            write::write_text(
+                &dir.join(format!("{}_{suffix}.svg", pick.label)),
+                &svg::svg_string(&design.grid, view, &title),
+            )?;
         }
     }
     Ok(())
