@@ -21,6 +21,13 @@ pub struct SgGrid {
     report: GridReport,
 }
 
+impl SgGrid {
+    /// Wraps a grid and its report for the C caller.
+    pub(crate) fn new(grid: Grid, report: GridReport) -> Self {
+        SgGrid { grid, report }
+    }
+}
+
 /// Parameters of `sg_grid_new`; fill with `sg_grid_params_default`, then set `length`.
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]

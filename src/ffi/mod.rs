@@ -17,6 +17,7 @@ pub mod status;
 // [ffi modules]
 pub mod frame;
 pub mod grid;
+pub mod problem;
 pub mod surface;
 
 use crate::error::Error;

@@ -26,6 +26,8 @@ pub const SG_ERR_TOO_LARGE: i32 = 9;
 pub const SG_ERR_UNKNOWN_NAME: i32 = 10;
 /// A string argument is not valid UTF-8.
 pub const SG_ERR_UTF8: i32 = 11;
+/// A progress callback asked to stop.
+pub const SG_ERR_CANCELLED: i32 = 12;
 
 /// The mesh has no vertices or no faces.
 pub const SG_ERR_EMPTY_MESH: i32 = 20;
@@ -124,6 +126,7 @@ pub fn name(code: i32) -> &'static str {
         SG_ERR_TOO_LARGE => "SG_ERR_TOO_LARGE\0",
         SG_ERR_UNKNOWN_NAME => "SG_ERR_UNKNOWN_NAME\0",
         SG_ERR_UTF8 => "SG_ERR_UTF8\0",
+        SG_ERR_CANCELLED => "SG_ERR_CANCELLED\0",
         SG_ERR_EMPTY_MESH => "SG_ERR_EMPTY_MESH\0",
         SG_ERR_INDEX_OUT_OF_RANGE => "SG_ERR_INDEX_OUT_OF_RANGE\0",
         SG_ERR_DEGENERATE_FACE => "SG_ERR_DEGENERATE_FACE\0",
