@@ -298,56 +298,6 @@
 #define SG_ERR_GENE_OUT_OF_RANGE 142
 
 /**
- * Gene kinds in `SgGeneInfo::kind`.
- */
-#define SG_GENE_REAL 0
-
-/**
- * An integer gene.
- */
-#define SG_GENE_INTEGER 1
-
-/**
- * A choice among `n_choices` options (values 0 .. n_choices - 1).
- */
-#define SG_GENE_CHOICE 2
-
-/**
- * `sg_problem_name` list: gene names.
- */
-#define SG_NAMES_GENES 0
-
-/**
- * `sg_problem_name` list: objective names.
- */
-#define SG_NAMES_OBJECTIVES 1
-
-/**
- * `sg_problem_name` list: constraint names.
- */
-#define SG_NAMES_CONSTRAINTS 2
-
-/**
- * `sg_front_values` table: genes.
- */
-#define SG_VALUES_GENES 0
-
-/**
- * `sg_front_values` table: objectives.
- */
-#define SG_VALUES_OBJECTIVES 1
-
-/**
- * `sg_front_values` table: constraints.
- */
-#define SG_VALUES_CONSTRAINTS 2
-
-/**
- * `sg_front_values` table: the generation of each design (one value per row).
- */
-#define SG_VALUES_GENERATION 3
-
-/**
  * `SgStructureParams.section_kind`: I/H section, `section_dims` = h, b, t_web, t_flange (mm).
  */
 #define SG_SECTION_IBEAM 0
@@ -401,6 +351,56 @@
  * Node flag: boundary node on an outline corner.
  */
 #define SG_NODE_CORNER 2
+
+/**
+ * Gene kinds in `SgGeneInfo::kind`.
+ */
+#define SG_GENE_REAL 0
+
+/**
+ * An integer gene.
+ */
+#define SG_GENE_INTEGER 1
+
+/**
+ * A choice among `n_choices` options (values 0 .. n_choices - 1).
+ */
+#define SG_GENE_CHOICE 2
+
+/**
+ * `sg_problem_name` list: gene names.
+ */
+#define SG_NAMES_GENES 0
+
+/**
+ * `sg_problem_name` list: objective names.
+ */
+#define SG_NAMES_OBJECTIVES 1
+
+/**
+ * `sg_problem_name` list: constraint names.
+ */
+#define SG_NAMES_CONSTRAINTS 2
+
+/**
+ * `sg_front_values` table: genes.
+ */
+#define SG_VALUES_GENES 0
+
+/**
+ * `sg_front_values` table: objectives.
+ */
+#define SG_VALUES_OBJECTIVES 1
+
+/**
+ * `sg_front_values` table: constraints.
+ */
+#define SG_VALUES_CONSTRAINTS 2
+
+/**
+ * `sg_front_values` table: the generation of each design (one value per row).
+ */
+#define SG_VALUES_GENERATION 3
 
 /**
  * Default iterations: 10 (as pmp-library and the MeshLab comparison use).
@@ -758,135 +758,6 @@ typedef struct SgRemeshReport {
 } SgRemeshReport;
 
 /**
- * One gene's slider, filled by `sg_problem_gene_info`.
- */
-typedef struct SgGeneInfo {
-  /**
-   * Set to `sizeof(SgGeneInfo)`.
-   */
-  uint32_t struct_size;
-  /**
-   * `SG_GENE_REAL`, `SG_GENE_INTEGER` or `SG_GENE_CHOICE`.
-   */
-  int32_t kind;
-  /**
-   * Number of options of a choice gene (0 otherwise).
-   */
-  uint32_t n_choices;
-  /**
-   * Padding, 0.
-   */
-  uint32_t reserved;
-  /**
-   * Lower bound.
-   */
-  double min;
-  /**
-   * Upper bound.
-   */
-  double max;
-  /**
-   * Slider step (0 = continuous).
-   */
-  double step;
-} SgGeneInfo;
-
-/**
- * Called after each chunk of a batch: `done` of `total` rows evaluated. Return non-zero to cancel.
- */
-typedef int32_t (*SgBatchProgress)(void *user, size_t done, size_t total);
-
-/**
- * Parameters of `sg_optimize`; fill with `sg_optimize_params_default`.
- */
-typedef struct SgOptimizeParams {
-  /**
-   * Set to `sizeof(SgOptimizeParams)`.
-   */
-  uint32_t struct_size;
-  /**
-   * Padding, 0. (Worker threads follow rayon's global pool, `RAYON_NUM_THREADS`; the result does
-   * not depend on their number.)
-   */
-  uint32_t reserved;
-  /**
-   * Population size (>= 2). Default 100.
-   */
-  uint64_t population;
-  /**
-   * Generations, the initial population counting as the first. Default 100.
-   */
-  uint64_t generations;
-  /**
-   * Stop after this many evaluations (0 = no limit).
-   */
-  uint64_t max_evaluations;
-  /**
-   * Seed of the random streams. Default 1.
-   */
-  uint64_t seed;
-  /**
-   * Stop starting new generations after this many seconds (0 = no limit).
-   */
-  double time_limit_s;
-} SgOptimizeParams;
-
-/**
- * Called after each generation of `sg_optimize` (`hypervolume` is NaN when not computed). Return
- * non-zero to stop after this generation (the run so far is returned).
- */
-typedef int32_t (*SgOptimizeProgress)(void *user,
-                                      size_t generation,
-                                      size_t evaluations,
-                                      double hypervolume);
-
-/**
- * Sizes of a front: designs on the front, evaluations in the history, and the row widths.
- */
-typedef struct SgFrontInfo {
-  /**
-   * Set to `sizeof(SgFrontInfo)`.
-   */
-  uint32_t struct_size;
-  /**
-   * Padding, 0.
-   */
-  uint32_t reserved;
-  /**
-   * Designs on the front.
-   */
-  uint64_t n_front;
-  /**
-   * Evaluations in the history (every design evaluated).
-   */
-  uint64_t n_history;
-  /**
-   * Genes per design.
-   */
-  uint64_t n_genes;
-  /**
-   * Objectives per design.
-   */
-  uint64_t n_objectives;
-  /**
-   * Constraints per design.
-   */
-  uint64_t n_constraints;
-  /**
-   * Generations run.
-   */
-  uint64_t n_generations;
-  /**
-   * Hypervolume of the final front (NaN when not computed).
-   */
-  double hypervolume;
-  /**
-   * Wall-clock seconds of the run.
-   */
-  double seconds;
-} SgFrontInfo;
-
-/**
  * Parameters of the structural analysis. Fill with `sg_structure_params_default()` and change
  * what you need. Units: section dimensions mm, everything else SI; support points model units.
  */
@@ -1219,6 +1090,135 @@ typedef struct SgGridMetrics {
 } SgGridMetrics;
 
 /**
+ * One gene's slider, filled by `sg_problem_gene_info`.
+ */
+typedef struct SgGeneInfo {
+  /**
+   * Set to `sizeof(SgGeneInfo)`.
+   */
+  uint32_t struct_size;
+  /**
+   * `SG_GENE_REAL`, `SG_GENE_INTEGER` or `SG_GENE_CHOICE`.
+   */
+  int32_t kind;
+  /**
+   * Number of options of a choice gene (0 otherwise).
+   */
+  uint32_t n_choices;
+  /**
+   * Padding, 0.
+   */
+  uint32_t reserved;
+  /**
+   * Lower bound.
+   */
+  double min;
+  /**
+   * Upper bound.
+   */
+  double max;
+  /**
+   * Slider step (0 = continuous).
+   */
+  double step;
+} SgGeneInfo;
+
+/**
+ * Called after each chunk of a batch: `done` of `total` rows evaluated. Return non-zero to cancel.
+ */
+typedef int32_t (*SgBatchProgress)(void *user, size_t done, size_t total);
+
+/**
+ * Parameters of `sg_optimize`; fill with `sg_optimize_params_default`.
+ */
+typedef struct SgOptimizeParams {
+  /**
+   * Set to `sizeof(SgOptimizeParams)`.
+   */
+  uint32_t struct_size;
+  /**
+   * Padding, 0. (Worker threads follow rayon's global pool, `RAYON_NUM_THREADS`; the result does
+   * not depend on their number.)
+   */
+  uint32_t reserved;
+  /**
+   * Population size (>= 2). Default 100.
+   */
+  uint64_t population;
+  /**
+   * Generations, the initial population counting as the first. Default 100.
+   */
+  uint64_t generations;
+  /**
+   * Stop after this many evaluations (0 = no limit).
+   */
+  uint64_t max_evaluations;
+  /**
+   * Seed of the random streams. Default 1.
+   */
+  uint64_t seed;
+  /**
+   * Stop starting new generations after this many seconds (0 = no limit).
+   */
+  double time_limit_s;
+} SgOptimizeParams;
+
+/**
+ * Called after each generation of `sg_optimize` (`hypervolume` is NaN when not computed). Return
+ * non-zero to stop after this generation (the run so far is returned).
+ */
+typedef int32_t (*SgOptimizeProgress)(void *user,
+                                      size_t generation,
+                                      size_t evaluations,
+                                      double hypervolume);
+
+/**
+ * Sizes of a front: designs on the front, evaluations in the history, and the row widths.
+ */
+typedef struct SgFrontInfo {
+  /**
+   * Set to `sizeof(SgFrontInfo)`.
+   */
+  uint32_t struct_size;
+  /**
+   * Padding, 0.
+   */
+  uint32_t reserved;
+  /**
+   * Designs on the front.
+   */
+  uint64_t n_front;
+  /**
+   * Evaluations in the history (every design evaluated).
+   */
+  uint64_t n_history;
+  /**
+   * Genes per design.
+   */
+  uint64_t n_genes;
+  /**
+   * Objectives per design.
+   */
+  uint64_t n_objectives;
+  /**
+   * Constraints per design.
+   */
+  uint64_t n_constraints;
+  /**
+   * Generations run.
+   */
+  uint64_t n_generations;
+  /**
+   * Hypervolume of the final front (NaN when not computed).
+   */
+  double hypervolume;
+  /**
+   * Wall-clock seconds of the run.
+   */
+  double seconds;
+} SgFrontInfo;
+
+/**
  * Parameters of `sg_surface_new`; fill with `sg_surface_params_default`.
  */
 typedef struct SgSurfaceParams {
@@ -1404,136 +1404,6 @@ int32_t sg_remesh(const double *xyz,
                   struct SgRemeshReport *report);
 
 /**
- * Creates a problem from its JSON configuration (see `shellgrid genes`); file surfaces are resolved
- * against `base_dir` (NULL = the current directory). Preparing the surface (remesh + flatten) happens
- * here, once. Errors: `SG_ERR_PARSE` (the message names the JSON path), `SG_ERR_INVALID_PROBLEM`,
- * `SG_ERR_UNKNOWN_NAME`, surface and stage errors.
- */
-int32_t sg_problem_new_json(const char *json,
-                            const char *base_dir,
-                            struct SgProblem **out_problem);
-
-/**
- * Releases a problem; NULL is a no-op. Grids decoded from it stay valid.
- */
-void sg_problem_free(struct SgProblem *problem);
-
-/**
- * Writes the number of genes, objectives and constraints (any pointer may be NULL to skip it).
- */
-int32_t sg_problem_counts(const struct SgProblem *problem,
-                          size_t *n_genes,
-                          size_t *n_objectives,
-                          size_t *n_constraints);
-
-/**
- * An `SgGeneInfo` with `struct_size` set.
- */
-struct SgGeneInfo sg_gene_info_default(void);
-
-/**
- * Fills `*info` for gene `index`.
- */
-int32_t sg_problem_gene_info(const struct SgProblem *problem,
-                             size_t index,
-                             struct SgGeneInfo *info);
-
-/**
- * Name `index` of list `list` (`SG_NAMES_GENES`, `SG_NAMES_OBJECTIVES`, `SG_NAMES_CONSTRAINTS`),
- * count-then-copy (`*len` includes the terminating NUL).
- */
-int32_t sg_problem_name(const struct SgProblem *problem,
-                        int32_t list,
-                        size_t index,
-                        char *buf,
-                        size_t capacity,
-                        size_t *len);
-
-/**
- * Evaluates one gene vector strictly: wrong count (`SG_ERR_GENE_COUNT`), NaN (`SG_ERR_NON_FINITE`)
- * and out-of-range values (`SG_ERR_GENE_OUT_OF_RANGE`) are errors, as is a design that cannot be
- * generated or analysed (the stage's code). On success writes `n_objectives` objectives and
- * `n_constraints` constraints (`g <= 0` feasible); capacities are in doubles.
- */
-int32_t sg_problem_evaluate(const struct SgProblem *problem,
-                            const double *genes,
-                            size_t n_genes,
-                            double *objectives,
-                            size_t objectives_capacity,
-                            double *constraints,
-                            size_t constraints_capacity);
-
-/**
- * Evaluates `n_rows` gene vectors (row-major `n_rows x n_genes` doubles) in parallel; results do
- * not depend on the number of threads. Writes `n_rows x n_objectives` objectives,
- * `n_rows x n_constraints` constraints and one status per row (`SG_OK`, the row's error code, or
- * `SG_ERR_CANCELLED` for rows skipped after a cancel; failed rows get NaN objectives). Rows are
- * checked strictly as in `sg_problem_evaluate`. Returns `SG_OK` when every row ran (even if some
- * failed), `SG_ERR_CANCELLED` after a cancel. `progress` may be NULL.
- */
-int32_t sg_problem_evaluate_batch(const struct SgProblem *problem,
-                                  const double *genes,
-                                  size_t n_rows,
-                                  size_t n_genes,
-                                  double *objectives,
-                                  double *constraints,
-                                  int32_t *row_status,
-                                  SgBatchProgress progress,
-                                  void *user);
-
-/**
- * Builds the design of a gene vector (checked strictly) and writes a new grid handle to `*out`
- * (release with `sg_grid_free`; query it with the `sg_grid_*` functions).
- */
-int32_t sg_problem_decode(const struct SgProblem *problem,
-                          const double *genes,
-                          size_t n_genes,
-                          struct SgGrid **out_grid);
-
-/**
- * An `SgOptimizeParams` with `struct_size` set and the defaults.
- */
-struct SgOptimizeParams sg_optimize_params_default(void);
-
-/**
- * Runs NSGA-II on the problem and writes a new front handle to `*out` (release with
- * `sg_front_free`). A cancel from `progress` (NULL allowed) still returns the run so far.
- * Errors: option errors (`SG_ERR_INVALID_ARGUMENT`), `SG_ERR_STRUCT_SIZE`.
- */
-int32_t sg_optimize(const struct SgProblem *problem,
-                    const struct SgOptimizeParams *params,
-                    SgOptimizeProgress progress,
-                    void *user,
-                    struct SgFront **out_front);
-
-/**
- * Releases a front; NULL is a no-op.
- */
-void sg_front_free(struct SgFront *front);
-
-/**
- * An `SgFrontInfo` with `struct_size` set.
- */
-struct SgFrontInfo sg_front_info_default(void);
-
-/**
- * Fills `*info` with the front's sizes and headline figures.
- */
-int32_t sg_front_info(const struct SgFront *front, struct SgFrontInfo *info);
-
-/**
- * Copies one table, row-major, count-then-copy (capacity and `*len` in doubles): `table` is
- * `SG_VALUES_GENES`, `_OBJECTIVES`, `_CONSTRAINTS` or `_GENERATION`; `history` zero = the front's
- * designs, non-zero = every evaluation in order.
- */
-int32_t sg_front_values(const struct SgFront *front,
-                        int32_t history,
-                        int32_t table,
-                        double *buf,
-                        size_t capacity,
-                        size_t *len);
-
-/**
  * The default structural parameters (H250x120x6x8, 6061-T6, 1 kN/m2, auto:6 hinged, m).
  */
 struct SgStructureParams sg_structure_params_default(void);
@@ -1695,6 +1565,136 @@ int32_t sg_grid_metrics(const struct SgGrid *grid, struct SgGridMetrics *metrics
  * count-then-copy: `*len` receives the size including the NUL; pass `buf = NULL` to query it.
  */
 int32_t sg_grid_report_json(const struct SgGrid *grid, char *buf, size_t capacity, size_t *len);
+
+/**
+ * Creates a problem from its JSON configuration (see `shellgrid genes`); file surfaces are resolved
+ * against `base_dir` (NULL = the current directory). Preparing the surface (remesh + flatten) happens
+ * here, once. Errors: `SG_ERR_PARSE` (the message names the JSON path), `SG_ERR_INVALID_PROBLEM`,
+ * `SG_ERR_UNKNOWN_NAME`, surface and stage errors.
+ */
+int32_t sg_problem_new_json(const char *json,
+                            const char *base_dir,
+                            struct SgProblem **out_problem);
+
+/**
+ * Releases a problem; NULL is a no-op. Grids decoded from it stay valid.
+ */
+void sg_problem_free(struct SgProblem *problem);
+
+/**
+ * Writes the number of genes, objectives and constraints (any pointer may be NULL to skip it).
+ */
+int32_t sg_problem_counts(const struct SgProblem *problem,
+                          size_t *n_genes,
+                          size_t *n_objectives,
+                          size_t *n_constraints);
+
+/**
+ * An `SgGeneInfo` with `struct_size` set.
+ */
+struct SgGeneInfo sg_gene_info_default(void);
+
+/**
+ * Fills `*info` for gene `index`.
+ */
+int32_t sg_problem_gene_info(const struct SgProblem *problem,
+                             size_t index,
+                             struct SgGeneInfo *info);
+
+/**
+ * Name `index` of list `list` (`SG_NAMES_GENES`, `SG_NAMES_OBJECTIVES`, `SG_NAMES_CONSTRAINTS`),
+ * count-then-copy (`*len` includes the terminating NUL).
+ */
+int32_t sg_problem_name(const struct SgProblem *problem,
+                        int32_t list,
+                        size_t index,
+                        char *buf,
+                        size_t capacity,
+                        size_t *len);
+
+/**
+ * Evaluates one gene vector strictly: wrong count (`SG_ERR_GENE_COUNT`), NaN (`SG_ERR_NON_FINITE`)
+ * and out-of-range values (`SG_ERR_GENE_OUT_OF_RANGE`) are errors, as is a design that cannot be
+ * generated or analysed (the stage's code). On success writes `n_objectives` objectives and
+ * `n_constraints` constraints (`g <= 0` feasible); capacities are in doubles.
+ */
+int32_t sg_problem_evaluate(const struct SgProblem *problem,
+                            const double *genes,
+                            size_t n_genes,
+                            double *objectives,
+                            size_t objectives_capacity,
+                            double *constraints,
+                            size_t constraints_capacity);
+
+/**
+ * Evaluates `n_rows` gene vectors (row-major `n_rows x n_genes` doubles) in parallel; results do
+ * not depend on the number of threads. Writes `n_rows x n_objectives` objectives,
+ * `n_rows x n_constraints` constraints and one status per row (`SG_OK`, the row's error code, or
+ * `SG_ERR_CANCELLED` for rows skipped after a cancel; failed rows get NaN objectives). Rows are
+ * checked strictly as in `sg_problem_evaluate`. Returns `SG_OK` when every row ran (even if some
+ * failed), `SG_ERR_CANCELLED` after a cancel. `progress` may be NULL.
+ */
+int32_t sg_problem_evaluate_batch(const struct SgProblem *problem,
+                                  const double *genes,
+                                  size_t n_rows,
+                                  size_t n_genes,
+                                  double *objectives,
+                                  double *constraints,
+                                  int32_t *row_status,
+                                  SgBatchProgress progress,
+                                  void *user);
+
+/**
+ * Builds the design of a gene vector (checked strictly) and writes a new grid handle to `*out`
+ * (release with `sg_grid_free`; query it with the `sg_grid_*` functions).
+ */
+int32_t sg_problem_decode(const struct SgProblem *problem,
+                          const double *genes,
+                          size_t n_genes,
+                          struct SgGrid **out_grid);
+
+/**
+ * An `SgOptimizeParams` with `struct_size` set and the defaults.
+ */
+struct SgOptimizeParams sg_optimize_params_default(void);
+
+/**
+ * Runs NSGA-II on the problem and writes a new front handle to `*out` (release with
+ * `sg_front_free`). A cancel from `progress` (NULL allowed) still returns the run so far.
+ * Errors: option errors (`SG_ERR_INVALID_ARGUMENT`), `SG_ERR_STRUCT_SIZE`.
+ */
+int32_t sg_optimize(const struct SgProblem *problem,
+                    const struct SgOptimizeParams *params,
+                    SgOptimizeProgress progress,
+                    void *user,
+                    struct SgFront **out_front);
+
+/**
+ * Releases a front; NULL is a no-op.
+ */
+void sg_front_free(struct SgFront *front);
+
+/**
+ * An `SgFrontInfo` with `struct_size` set.
+ */
+struct SgFrontInfo sg_front_info_default(void);
+
+/**
+ * Fills `*info` with the front's sizes and headline figures.
+ */
+int32_t sg_front_info(const struct SgFront *front, struct SgFrontInfo *info);
+
+/**
+ * Copies one table, row-major, count-then-copy (capacity and `*len` in doubles): `table` is
+ * `SG_VALUES_GENES`, `_OBJECTIVES`, `_CONSTRAINTS` or `_GENERATION`; `history` zero = the front's
+ * designs, non-zero = every evaluation in order.
+ */
+int32_t sg_front_values(const struct SgFront *front,
+                        int32_t history,
+                        int32_t table,
+                        double *buf,
+                        size_t capacity,
+                        size_t *len);
 
 /**
  * An `SgSurfaceParams` with `struct_size` set and the defaults.
