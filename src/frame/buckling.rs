@@ -113,7 +113,7 @@ impl PreparedFrame {
             kg.iter_mut().flatten().for_each(|v| *v = -*v);
             kg
         });
-        let mut result = lanczos(&pattern, &k_values, &g_values, &factor, opts.modes);
+        let mut result = lanczos(&pattern, &g_values, &factor, opts.modes);
         let mut shapes = Vec::with_capacity(result.vectors.len());
         for v in &result.vectors {
             shapes.push(mode_shape(&dofs, v, n_nodes));
@@ -188,44 +188,60 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-fn lanczos(pattern: &Pattern, k: &[f64], g: &[f64], factor: &Factor, wanted: usize) -> Lanczos {
+fn lanczos(pattern: &Pattern, g: &[f64], factor: &Factor, wanted: usize) -> Lanczos {
     let n = pattern.n;
     let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
     if wanted == 0 || n == 0 {
         return out;
     }
     let m_max = n.min(40 + 12 * wanted);
+    // Lanczos vectors q_i and their products K q_i (tracked, so that no K product is needed)
     let mut q: Vec<Vec<f64>> = Vec::with_capacity(m_max);
+    let mut kq: Vec<Vec<f64>> = Vec::with_capacity(m_max);
     let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
-    let mut kr = vec![0.0; n];
     // q1 = K^-1 p / |.|_K
     let mut r = start_vector(n);
     let p = r.clone();
     factor.solve(&mut r);
     let b0 = dot(&r, &p).sqrt();
-    r.iter_mut().for_each(|v| *v /= b0);
-    q.push(r);
+    q.push(r.iter().map(|v| v / b0).collect());
+    kq.push(p.iter().map(|v| v / b0).collect());
     let mut gq = vec![0.0; n];
+    let mut coef = Vec::with_capacity(m_max);
     loop {
         let j = q.len() - 1;
         pattern.sym_mat_vec(g, &q[j], &mut gq);
         let mut r = gq.clone();
         factor.solve(&mut r);
+        let mut kr = gq.clone();
         out.steps += 1;
         alpha.push(dot(&q[j], &gq));
-        // full reorthogonalisation in the K inner product, twice
+        // three-term recurrence, then full reorthogonalisation in the K inner product (classical
+        // Gram-Schmidt; a second pass only when the first removed much, Kahan's "twice is enough")
+        let a = alpha[j];
+        r.iter_mut().zip(&q[j]).for_each(|(x, y)| *x -= a * y);
+        kr.iter_mut().zip(&kq[j]).for_each(|(x, y)| *x -= a * y);
+        if j > 0 {
+            let bp = beta[j - 1];
+            r.iter_mut().zip(&q[j - 1]).for_each(|(x, y)| *x -= bp * y);
+            kr.iter_mut().zip(&kq[j - 1]).for_each(|(x, y)| *x -= bp * y);
+        }
         for _ in 0..2 {
-            pattern.sym_mat_vec(k, &r, &mut kr);
-            for qi in &q {
-                let c = dot(qi, &kr);
-                r.iter_mut().zip(qi).for_each(|(a, b)| *a -= c * b);
+            let before = dot(&r, &kr);
+            coef.clear();
+            coef.extend(q.iter().map(|qi| dot(qi, &kr)));
+            for ((qi, kqi), &c) in q.iter().zip(&kq).zip(&coef) {
+                r.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
+                kr.iter_mut().zip(kqi).for_each(|(x, y)| *x -= c * y);
+            }
+            if dot(&r, &kr) > 0.5 * before {
+                break;
             }
         }
-        pattern.sym_mat_vec(k, &r, &mut kr);
         let b = dot(&r, &kr).max(0.0).sqrt();
         let m = q.len();
         let check =
-            m >= (2 * wanted + 10).min(m_max) && (m % 5 == 0 || m == m_max || b < 1e-12 * alpha[0].abs().max(1e-300));
+            m >= (2 * wanted + 10).min(m_max) && (m % 2 == 0 || m == m_max || b < 1e-12 * alpha[0].abs().max(1e-300));
         if check || m == m_max {
             let mut t = DMatrix::<f64>::zeros(m, m);
             for i in 0..m {
@@ -270,6 +286,8 @@ fn lanczos(pattern: &Pattern, k: &[f64], g: &[f64], factor: &Factor, wanted: usi
         }
         beta.push(b);
         r.iter_mut().for_each(|v| *v /= b);
+        kr.iter_mut().for_each(|v| *v /= b);
         q.push(r);
+        kq.push(kr);
     }
 }

@@ -334,7 +334,7 @@ impl PreparedFrame {
     }
 
     /// Solves `K u = f` in place, with up to three steps of iterative refinement (residual from the
-    /// assembled K) so that ill-conditioned but sound models (e.g. a roof on one fixed support)
+    /// assembled K, while above 1e-11 |f|) so that ill-conditioned but sound models (e.g. a roof on one fixed support)
     /// still reach a residual near round-off.
     fn solve_refined(&self, f: &mut [f64]) {
         let rhs = f.to_vec();
@@ -345,7 +345,7 @@ impl PreparedFrame {
             self.pattern.sym_mat_vec(&self.k_values, f, &mut ku);
             let mut r: Vec<f64> = rhs.iter().zip(&ku).map(|(a, b)| a - b).collect();
             let r_norm = r.iter().map(|v| v * v).sum::<f64>().sqrt();
-            if r_norm.is_nan() || r_norm <= 1e-14 * f_norm {
+            if r_norm.is_nan() || r_norm <= 1e-11 * f_norm {
                 break;
             }
             self.factor.solve(&mut r);
