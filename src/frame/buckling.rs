@@ -240,9 +240,9 @@ fn lanczos(pattern: &Pattern, g: &[f64], factor: &Factor, wanted: usize) -> Lanc
         }
         let b = dot(&r, &kr).max(0.0).sqrt();
         let m = q.len();
-        let check =
-            m >= (2 * wanted + 10).min(m_max) && (m % 2 == 0 || m == m_max || b < 1e-12 * alpha[0].abs().max(1e-300));
-        if check || m == m_max {
+        let breakdown = b.is_nan() || b <= 1e-12 * alpha.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let check = (m >= (2 * wanted + 10).min(m_max) && m % 2 == 0) || m == m_max || breakdown;
+        if check {
             let mut t = DMatrix::<f64>::zeros(m, m);
             for i in 0..m {
                 t[(i, i)] = alpha[i];
@@ -263,10 +263,10 @@ fn lanczos(pattern: &Pattern, g: &[f64], factor: &Factor, wanted: usize) -> Lanc
                 .iter()
                 .map(|&i| {
                     let mu = eig.eigenvalues[i];
-                    b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-9 * mu
+                    breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-9 * mu
                 })
                 .collect();
-            let exhausted = b <= 1e-12 * scale || m == m_max;
+            let exhausted = breakdown || m == m_max;
             let done = (take.len() == wanted && converged.iter().all(|&c| c)) || exhausted;
             if done {
                 for (&i, &c) in take.iter().zip(&converged) {
