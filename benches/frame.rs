@@ -1,6 +1,8 @@
 //! Space-frame analysis speed: model build, symbolic + numeric factorisation, numeric refactorisation,
 //! one static solve, the whole `analyze` call, and 6-mode buckling, on the case study (1,061 nodes)
-//! and the dome roof (1,118 nodes).
+//! and the dome roof (1,118 nodes) input meshes used as grids, and a structured 45 x 45 grid
+//! (2,025 nodes, 5,896 members) on a 30 m x 30 m parabolic dome (the one `bench/frame_vs_opensees.py`
+//! writes).
 //!
 //! Run: `cargo bench --bench frame`.
 
@@ -20,9 +22,31 @@ fn builtin_case(name: &str) -> (TriMesh, StructureOptions) {
     (s.mesh.clone(), opts)
 }
 
+/// A structured n x n triangular grid on a square plan `size` (m), z = rise (1 - r^2 / (2 (size/2)^2)),
+/// diagonals alternating, supports `auto:6`.
+fn dome_grid(n: usize, size: f64, rise: f64) -> (TriMesh, StructureOptions) {
+    let h = size / (n - 1) as f64;
+    let mut xyz = Vec::with_capacity(3 * n * n);
+    for j in 0..n {
+        for i in 0..n {
+            let (x, y) = (i as f64 * h - size / 2.0, j as f64 * h - size / 2.0);
+            xyz.extend([x, y, rise * (1.0 - (x * x + y * y) / (2.0 * (size / 2.0).powi(2)))]);
+        }
+    }
+    let mut tri = Vec::new();
+    for j in 0..n - 1 {
+        for i in 0..n - 1 {
+            let (a, b, c, d) = (j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i);
+            let quad = if (i + j) % 2 == 0 { [a, b, c, a, c, d] } else { [a, b, d, b, c, d] };
+            tri.extend(quad.map(|v| v as u32));
+        }
+    }
+    (TriMesh::from_flat(&xyz, &tri).unwrap(), StructureOptions::default())
+}
+
 fn bench_frame(c: &mut Criterion) {
-    for name in ["case-study", "dome"] {
-        let (mesh, opts) = builtin_case(name);
+    for name in ["case-study", "dome", "grid45"] {
+        let (mesh, opts) = if name == "grid45" { dome_grid(45, 30.0, 3.0) } else { builtin_case(name) };
         let (model, _) = build_frame_model(&mesh, &opts).unwrap();
         let tag = format!("{name}-{}n", mesh.n_vertices());
         let mut g = c.benchmark_group(format!("frame/{tag}"));

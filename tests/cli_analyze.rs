@@ -1,0 +1,69 @@
+//! `shellgrid analyze` end to end: JSON report, FE-model export, OBJ input and error exit codes.
+
+use std::process::Command;
+
+fn shellgrid(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_shellgrid")).args(args).output().expect("the binary runs")
+}
+
+#[test]
+fn analyze_builtin_reports_json_and_exports_the_fe_model() {
+    let dir = std::env::temp_dir().join(format!("sg-cli-analyze-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fe = dir.join("fe.json");
+    let out = shellgrid(&[
+        "analyze",
+        "--builtin",
+        "case-study",
+        "--buckling",
+        "2",
+        "--json",
+        "--fe-model",
+        fe.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let u = report["strain_energy_J"].as_f64().unwrap();
+    assert!(u > 0.0 && report["equilibrium_residual"].as_f64().unwrap() < 1e-9);
+    assert_eq!(report["supports"].as_array().unwrap().len(), 6);
+    assert_eq!(report["buckling"]["factors"].as_array().unwrap().len(), 2);
+    let model: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&fe).unwrap()).unwrap();
+    assert_eq!(model["format"], "shellgrid-fe-model");
+    assert_eq!(model["nodes"].as_array().unwrap().len() as u64, report["nodes"].as_u64().unwrap());
+    assert_eq!(model["results"]["cases"][0]["U_J"].as_f64().unwrap(), u);
+
+    // the same roof from an OBJ file in mm with the same support points gives the same U
+    let s = shellgrid::surfaces::builtin_cached("case-study").unwrap();
+    let mut obj = String::new();
+    for p in &s.mesh.positions {
+        obj += &format!("v {:.17e} {:.17e} {:.17e}\n", p.x, p.y, p.z);
+    }
+    for t in &s.mesh.triangles {
+        obj += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    }
+    let path = dir.join("roof.obj");
+    std::fs::write(&path, obj).unwrap();
+    let points: Vec<String> = s.supports.iter().map(|p| format!("{},{},{}", p.x, p.y, p.z)).collect();
+    let out =
+        shellgrid(&["analyze", path.to_str().unwrap(), "--units", "mm", "--supports", &points.join(";"), "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let from_obj: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!((from_obj["strain_energy_J"].as_f64().unwrap() - u).abs() <= 1e-12 * u);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn analyze_errors_exit_with_code_2_and_a_message() {
+    for args in [
+        &["analyze", "--builtin", "case-study", "--section", "H0x1x1x1"][..],
+        &["analyze", "--builtin", "case-study", "--material", "wood"],
+        &["analyze", "--builtin", "case-study", "--supports", "auto:2"],
+        &["analyze", "--builtin", "case-study", "--load", "NaN"],
+        &["analyze", "--builtin", "case-study", "--units", "furlong"],
+        &["analyze", "/nonexistent/grid.obj"],
+    ] {
+        let out = shellgrid(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(String::from_utf8_lossy(&out.stderr).starts_with("error: "), "{args:?}");
+    }
+}
