@@ -1,7 +1,7 @@
 //! C ABI of the space-frame analysis on a triangle-mesh grid: parameters, a one-shot summary call
 //! and an immutable analysis handle with count-then-copy accessors.
 //!
-//! Kept thin: [`structure_options_from_c`] and [`frame_result_to_c`] are reused by the grid-level
+//! Kept thin: `structure_options_from_c` and `frame_result_to_c` are reused by the grid-level
 //! entry points.
 
 use super::mesh::mesh_from_c;

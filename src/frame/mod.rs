@@ -19,7 +19,7 @@
 //! - [`PreparedFrame`]: assembled and factorised once; solve more load cases or refactor after a
 //!   change of positions or sections with the same topology (the symbolic factorisation is reused).
 
-pub mod assemble;
+mod assemble;
 pub mod buckling;
 pub mod element;
 pub mod export;
