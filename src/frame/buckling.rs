@@ -10,7 +10,7 @@
 //! `mu = 1 / lambda` are the wanted lowest positive buckling factors (Ericsson & Ruhe, *The spectral
 //! transformation Lanczos method*, Math. Comp. 35 (1980); here with shift 0). Every step costs one
 //! sparse Cholesky solve with the factor of K. Ritz pairs are accepted when the residual bound
-//! `beta_m |s_m| <= 1e-9 |mu|`.
+//! `beta_m |s_m| <= 1e-7 |mu|` (the Ritz value is then accurate to about the square of that).
 
 use super::assemble::{DofMap, Pattern, RESTRAINED};
 use super::element::{Element, KgTorsion};
@@ -263,7 +263,7 @@ fn lanczos(pattern: &Pattern, g: &[f64], factor: &Factor, wanted: usize) -> Lanc
                 .iter()
                 .map(|&i| {
                     let mu = eig.eigenvalues[i];
-                    breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-9 * mu
+                    breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-7 * mu
                 })
                 .collect();
             let exhausted = breakdown || m == m_max;
