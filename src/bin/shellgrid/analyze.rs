@@ -6,7 +6,7 @@ use shellgrid::frame::{
     analyze, write_fe_model, BucklingOptions, GridLoadCase, KgTorsion, Material, Section, StructureOptions,
     SupportKind, SupportSpec,
 };
-use shellgrid::{surfaces, Error, TriMesh};
+use shellgrid::{surfaces, Error};
 use std::path::PathBuf;
 
 /// Analyse a triangle grid (its edges are the members) as a space frame.
@@ -82,42 +82,11 @@ fn parse_units(text: &str) -> Result<f64, Error> {
     }
 }
 
-/// Minimal OBJ reader (`v x y z` and triangular `f a b c` lines, `a/b/c` forms accepted).
-/// To be replaced by `shellgrid::mesh::io::read_mesh` when the `found` branch is merged.
-fn read_obj_triangles(path: &std::path::Path) -> Result<TriMesh, Error> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })?;
-    let (mut xyz, mut tri) = (Vec::new(), Vec::new());
-    for (i, line) in text.lines().enumerate() {
-        let bad = |reason: &str| Error::Parse { format: "OBJ".into(), line: i + 1, reason: reason.into() };
-        let mut it = line.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                for _ in 0..3 {
-                    xyz.push(it.next().and_then(|t| t.parse::<f64>().ok()).ok_or_else(|| bad("expected `v x y z`"))?);
-                }
-            }
-            Some("f") => {
-                let idx: Vec<u32> = it
-                    .map(|t| t.split('/').next().and_then(|v| v.parse::<u32>().ok()).filter(|&v| v > 0).map(|v| v - 1))
-                    .collect::<Option<_>>()
-                    .ok_or_else(|| bad("expected positive 1-based vertex indices"))?;
-                if idx.len() != 3 {
-                    return Err(bad("only triangles are supported"));
-                }
-                tri.extend(idx);
-            }
-            _ => {}
-        }
-    }
-    TriMesh::from_flat(&xyz, &tri)
-}
-
 pub fn run(args: Args) -> CliResult {
     let builtin = args.builtin.as_deref().map(surfaces::builtin_cached).transpose()?;
     let mesh = match (builtin, &args.grid) {
         (Some(b), _) => b.mesh.clone(),
-        (None, Some(path)) => read_obj_triangles(path)?,
+        (None, Some(path)) => shellgrid::mesh::io::read_mesh(path)?.0,
         (None, None) => return Err(Error::invalid("GRID", "give a grid file or --builtin NAME")),
     };
     let model_unit_m = match (&args.units, builtin) {
