@@ -1567,6 +1567,18 @@ int32_t sg_grid_metrics(const struct SgGrid *grid, struct SgGridMetrics *metrics
 int32_t sg_grid_report_json(const struct SgGrid *grid, char *buf, size_t capacity, size_t *len);
 
 /**
+ * Analyses a grid as a rigid-jointed space frame (members = the grid's members, web along the surface
+ * normal). The grid's own model unit is used (`params->model_unit_m` is ignored). Writes the summary to
+ * `*result`; when `out_analysis` is not NULL, also a handle with displacements and member forces
+ * (release it with `sg_frame_analysis_free`). Errors: as `sg_frame_analyze_mesh` (mechanisms,
+ * supports off the grid, bad sections or materials).
+ */
+int32_t sg_grid_analyze(const struct SgGrid *grid,
+                        const struct SgStructureParams *params,
+                        struct SgFrameResult *result,
+                        struct SgFrameAnalysis **out_analysis);
+
+/**
  * Creates a problem from its JSON configuration (see `shellgrid genes`); file surfaces are resolved
  * against `base_dir` (NULL = the current directory). Preparing the surface (remesh + flatten) happens
  * here, once. Errors: `SG_ERR_PARSE` (the message names the JSON path), `SG_ERR_INVALID_PROBLEM`,

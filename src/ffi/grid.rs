@@ -26,6 +26,11 @@ impl SgGrid {
     pub(crate) fn new(grid: Grid, report: GridReport) -> Self {
         SgGrid { grid, report }
     }
+
+    /// The wrapped grid.
+    pub(crate) fn grid(&self) -> &Grid {
+        &self.grid
+    }
 }
 
 /// Parameters of `sg_grid_new`; fill with `sg_grid_params_default`, then set `length`.

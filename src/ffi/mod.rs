@@ -17,6 +17,7 @@ pub mod status;
 // [ffi modules]
 pub mod frame;
 pub mod grid;
+pub mod grid_frame;
 pub mod problem;
 pub mod surface;
 
