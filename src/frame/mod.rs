@@ -29,6 +29,7 @@ pub mod model;
 pub mod section;
 pub mod solve;
 pub mod supports;
+pub mod svg;
 
 pub use buckling::{BucklingOptions, BucklingResult};
 pub use element::KgTorsion;

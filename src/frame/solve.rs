@@ -202,6 +202,8 @@ pub struct CaseResult {
     pub max_utilisation: f64,
     /// That member.
     pub max_utilisation_member: u32,
+    /// `stress / f_y` of every member (worst end), in member order.
+    pub member_utilisation: Vec<f64>,
     /// Support reactions.
     pub reactions: Vec<Reaction>,
     /// Resultant of the applied loads: forces (N) and moments about the origin (N m).
@@ -392,6 +394,7 @@ impl PreparedFrame {
         let mut member_forces = Vec::with_capacity(self.elements.len());
         let mut element_energy = 0.0;
         let (mut max_stress, mut max_util, mut worst) = (0.0f64, 0.0f64, 0u32);
+        let mut member_utilisation = Vec::with_capacity(self.elements.len());
         for (m, e) in self.elements.iter().enumerate() {
             let mut ug = [0.0; 12];
             for (end, &n) in e.nodes.iter().enumerate() {
@@ -412,6 +415,7 @@ impl PreparedFrame {
                 .map(|end| f[6 * end].abs() / a + f[6 * end + 4].abs() / wy + f[6 * end + 5].abs() / wz)
                 .fold(0.0, f64::max);
             max_stress = max_stress.max(stress);
+            member_utilisation.push(stress / fy);
             if stress / fy > max_util {
                 max_util = stress / fy;
                 worst = m as u32;
@@ -485,6 +489,7 @@ impl PreparedFrame {
             max_stress_pa: max_stress,
             max_utilisation: max_util,
             max_utilisation_member: worst,
+            member_utilisation,
             reactions,
             applied_resultant,
             reaction_resultant,

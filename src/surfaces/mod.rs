@@ -110,8 +110,9 @@ fn case_study() -> BuiltinSurface {
         holes: vec![],
     };
     let height = |x: f64, y: f64| {
-        let (u, v) = (x / 37_000.0, y / 24_500.0);
-        let bump = (PI * u).sin().max(0.0) * (PI * v).sin().max(0.0);
+        // u, v in (0, 1) over the whole plan (it spans x 0..37 m, y -1.7..24 m), so the bump is smooth.
+        let (u, v) = ((x + 500.0) / 38_000.0, (y + 2_500.0) / 27_500.0);
+        let bump = (PI * u).sin() * (PI * v).sin();
         1_000.0 + 4_000.0 * bump + 600.0 * (2.0 * PI * u + 0.7).sin() * (PI * v).sin() + 500.0 * u
     };
     let mesh = render_mesh(&plan, &Sampling { boundary_spacing: 700.0, interior_spacing: [1_800.0, 500.0] }, height);
