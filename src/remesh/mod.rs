@@ -210,7 +210,7 @@ fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, loc
 /// Turning angle (degrees) above which a boundary vertex of M1 is kept as a node (see [`kinks`]).
 const KINK_DEG: f64 = 2.0;
 /// Minimum arc-length spacing between kept boundary nodes, in units of the target length.
-const KINK_SPACING: f64 = 0.52;
+const KINK_SPACING: f64 = 0.51;
 
 /// The working state: the dynamic mesh M2, per-vertex boundary and lock attributes, and M1.
 pub(crate) struct Remesher {
