@@ -6,7 +6,8 @@ For each built-in roof (or --roofs) and each size (--divisions: L = plan diagona
 2. runs pymeshlab `meshing_isotropic_explicit_remeshing(iterations=10, targetlen=PureValue(L))`
    (`AbsoluteValue` in newer pymeshlab) on IN.obj and times the filter call alone,
 3. runs `shellgrid remesh IN.obj --length L --iterations 10 -o OUT.obj --json` and takes the
-   library's own `seconds` (validation + remeshing + report, no file I/O) and the process wall time,
+   library's own `seconds` (validation + remeshing + report, no file I/O) and the process wall time
+   (each tool runs --repeat times, default 3, and the fastest run counts),
 4. computes edge-length CoV (population std / mean), min triangle angle and the edge range in L from
    BOTH output meshes with the same numpy code below, and prints one table row per run.
 
@@ -102,6 +103,8 @@ def main():
     ap.add_argument("--divisions", nargs="+", type=float, default=[40.0],
                     help="L = plan diagonal / D for each D (40 is the issue's setting)")
     ap.add_argument("--shellgrid", default=os.path.join(ROOT, "target", "release", "shellgrid"))
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="runs per tool and size; the fastest is reported (shared machines are noisy)")
     args = ap.parse_args()
     print(f"pymeshlab {getattr(pymeshlab, '__version__', '?')}, shellgrid {args.shellgrid}")
     header = (f"{'roof':<11} {'D':>4} {'faces ML':>8} {'faces SG':>8} {'t ML s':>8} {'t SG s':>8} {'SG wall':>8} "
@@ -117,8 +120,8 @@ def main():
                 length = diag / d
                 ml_out = os.path.join(tmp, f"{roof}-ml.obj")
                 sg_out = os.path.join(tmp, f"{roof}-sg.obj")
-                t_ml = meshlab(inp, length, ml_out)
-                t_sg, wall = shellgrid(args.shellgrid, inp, length, sg_out)
+                t_ml = min(meshlab(inp, length, ml_out) for _ in range(args.repeat))
+                t_sg, wall = min(shellgrid(args.shellgrid, inp, length, sg_out) for _ in range(args.repeat))
                 q_ml = quality(*read_obj(ml_out))
                 q_sg = quality(*read_obj(sg_out))
                 print(f"{roof:<11} {d:>4.0f} {q_ml['faces']:>8} {q_sg['faces']:>8} {t_ml:>8.3f} {t_sg:>8.3f} "

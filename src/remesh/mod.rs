@@ -207,6 +207,10 @@ fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, loc
     kept
 }
 
+/// Smallest number of vertices (or samples) a parallel task handles: below it rayon's task overhead
+/// outweighs the work, so small meshes run on one thread.
+const PARALLEL_CHUNK: usize = 4096;
+
 /// Turning angle (degrees) above which a boundary vertex of M1 is kept as a node (see [`kinks`]).
 const KINK_DEG: f64 = 2.0;
 /// Minimum arc-length spacing between kept boundary nodes, in units of the target length.

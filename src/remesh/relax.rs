@@ -26,6 +26,7 @@ impl Remesher {
         }
         let updates: Vec<Option<(Point, f64, u32)>> = (0..n as u32)
             .into_par_iter()
+            .with_min_len(super::PARALLEL_CHUNK)
             .map(|v| {
                 if m.vertex_deleted(v) || self.locked[v as usize] {
                     None

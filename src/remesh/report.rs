@@ -58,14 +58,17 @@ pub(super) fn build(
     let quality = mesh_quality(output);
     let surface_distance_max = surface_samples(output, hints)
         .par_iter()
+        .with_min_len(super::PARALLEL_CHUNK)
         .map(|(p, hint)| (reference.project_near(p, *hint).0 - p).norm())
         .reduce(|| 0.0, f64::max);
     let out_to_in = boundary_samples(output, &output_curves.loops)
         .par_iter()
+        .with_min_len(super::PARALLEL_CHUNK)
         .map(|p| input_curves.project(p).map_or(0.0, |h| h.hit.distance_squared.sqrt()))
         .reduce(|| 0.0, f64::max);
     let in_to_out = boundary_samples(input, &input_curves.loops)
         .par_iter()
+        .with_min_len(super::PARALLEL_CHUNK)
         .map(|p| output_curves.project(p).map_or(0.0, |h| h.hit.distance_squared.sqrt()))
         .reduce(|| 0.0, f64::max);
     Ok(RemeshReport {
