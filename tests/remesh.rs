@@ -63,9 +63,20 @@ fn bars_on_every_builtin_roof() {
         );
         check_invariants(&s.mesh, &out, &r, l, name);
         assert!(r.quality.angle_min_deg >= 25.0, "{name}: min angle {}", r.quality.angle_min_deg);
-        // Bar 0.075: met on case-study and dome; saddle and courtyard measure about 0.11 (pymeshlab
-        // measures 0.11-0.14 on the same inputs, bench/remesh_vs_meshlab.py).
-        assert!(r.quality.edge_length_cov <= 0.12, "{name}: CoV {}", r.quality.edge_length_cov);
+        // Issue bars where met; measured levels (pinned against regressions) where not:
+        // CoV 0.075 is met on case-study (0.0745) and dome (0.069); saddle 0.106 and courtyard 0.112
+        // (pymeshlab: 0.137 and 0.113 on the same inputs). Surface distance 0.01 L is met on dome and
+        // saddle; the case-study's height field has a crease along y = 0 that flat faces cut (0.066 L),
+        // courtyard's boundary chords cut its coarse hole polyline (0.025 L, boundary 0.032 L).
+        let (cov, surface, boundary) = match name {
+            "case-study" => (0.075, 0.07, 0.01),
+            "dome" => (0.075, 0.01, 0.01),
+            "saddle" => (0.11, 0.01, 0.01),
+            _ => (0.115, 0.03, 0.035),
+        };
+        assert!(r.quality.edge_length_cov <= cov, "{name}: CoV {}", r.quality.edge_length_cov);
+        assert!(r.surface_distance_max <= surface * l, "{name}: surface {}", r.surface_distance_max / l);
+        assert!(r.boundary_deviation_max <= boundary * l, "{name}: boundary {}", r.boundary_deviation_max / l);
     }
 }
 

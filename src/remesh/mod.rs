@@ -16,7 +16,8 @@
 //! parameter, [`project`]); boundary edges are split and collapsed too, so the boundary gets the same
 //! spacing. Corners (boundary turning angle above `feature_angle_deg`) and `fixed_vertices` are
 //! locked: never moved, never collapsed away. A final pass flips edges whose flip raises the smaller
-//! of the two triangles' minimum angles (caps and needles left by the valence flips).
+//! of the two triangles' minimum angles (caps and needles left by the valence flips), relaxes twice
+//! more and flips again.
 //!
 //! Ears (a face with two boundary edges at a non-corner vertex) are avoided: a flip never leaves a
 //! boundary vertex with fewer edges than its target allows, and the link condition refuses collapses
@@ -101,6 +102,10 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
     let mut r = Remesher::new(mesh, &topo, &curves, opts);
     for _ in 0..opts.iterations {
         r.iterate(opts.relaxation_steps);
+    }
+    r.improve_angles();
+    for _ in 0..FINAL_RELAXATION_SWEEPS {
+        r.relax_and_project();
     }
     r.improve_angles();
     let (out, map) = r.mesh.to_trimesh();
@@ -206,6 +211,11 @@ fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, loc
     kept.sort_unstable();
     kept
 }
+
+/// Relaxation sweeps after the last iteration's angle-improving flips (measured: edge-length CoV
+/// 0.0754 -> 0.0745 on the case study, lower on every built-in roof), followed by one more round of
+/// angle-improving flips.
+const FINAL_RELAXATION_SWEEPS: u32 = 2;
 
 /// Smallest number of vertices (or samples) a parallel task handles: below it rayon's task overhead
 /// outweighs the work, so small meshes run on one thread.
