@@ -324,3 +324,19 @@ fn cli_remesh_writes_the_mesh_and_the_report() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("larger than half the mesh's bounding-box diagonal"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn output_does_not_depend_on_the_thread_count() {
+    // Large enough (about 12k vertices) for the parallel relaxation and report to split into chunks.
+    let s = surfaces::builtin_cached("courtyard").unwrap();
+    let in_pool = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| run(&s.mesh, 0.2))
+    };
+    let (a, ra) = in_pool(1);
+    let (b, rb) = in_pool(2);
+    assert!(a.n_vertices() > 2 * 4096);
+    assert_eq!(a, b);
+    assert_eq!(ra.quality, rb.quality);
+    assert_eq!(ra.surface_distance_max.to_bits(), rb.surface_distance_max.to_bits());
+}
