@@ -104,6 +104,7 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
         r.iterate(opts.relaxation_steps);
     }
     r.improve_angles();
+    r.final_phase = true;
     for _ in 0..FINAL_RELAXATION_SWEEPS {
         r.relax_and_project();
     }
@@ -246,6 +247,8 @@ pub(crate) struct Remesher {
     low: f64,
     /// Target edge length L.
     target: f64,
+    /// Set for the relaxation sweeps after the last flips (enables the angle guard of [`relax`]).
+    final_phase: bool,
 }
 
 impl Remesher {
@@ -281,6 +284,7 @@ impl Remesher {
             high: 4.0 / 3.0 * l,
             low: 4.0 / 5.0 * l,
             target: l,
+            final_phase: false,
         }
     }
 

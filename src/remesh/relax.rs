@@ -6,11 +6,17 @@
 //! along their own M1 loop to the arc-length midpoint of their two boundary neighbours (1D Laplacian),
 //! which keeps them on the outline, between their neighbours, and evens out the boundary spacing.
 //! All updates are computed from the old positions (Jacobi), in parallel, then applied: the result
-//! does not depend on the thread count.
+//! does not depend on the thread count. In the final sweeps an angle guard ([`ANGLE_GUARD`]) keeps
+//! vertices whose move would open a sliver.
 
 use super::{Remesher, INVALID};
 use crate::mesh::{Point, Vector};
 use rayon::prelude::*;
+
+/// In the final sweeps (after the last flips) a vertex does not move when the move would make the
+/// smallest angle around it smaller than both its current value and this (radians, about 28.6 deg):
+/// without flips left to repair it, relaxation could otherwise open a sliver.
+const ANGLE_GUARD: f64 = 0.5;
 
 impl Remesher {
     /// One relaxation sweep followed by projection.
@@ -35,6 +41,11 @@ impl Remesher {
                     Some((p, s, self.face_hint[v as usize]))
                 } else {
                     let (p, f) = self.interior_update(v, &normal[v as usize]);
+                    if self.final_phase
+                        && self.local_min_angle(v, &p) < self.local_min_angle(v, &m.pos[v as usize]).min(ANGLE_GUARD)
+                    {
+                        return None;
+                    }
                     Some((p, 0.0, f))
                 }
             })
@@ -46,6 +57,18 @@ impl Remesher {
                 self.face_hint[v] = f;
             }
         }
+    }
+
+    /// Smallest angle (radians) of the faces around vertex `v` if it stood at `p`.
+    fn local_min_angle(&self, v: u32, p: &Point) -> f64 {
+        let m = &self.mesh;
+        let mut lo = f64::INFINITY;
+        for h in m.outgoing(v) {
+            let a = m.pos[m.to(h) as usize];
+            let b = m.pos[m.to(m.next(h)) as usize];
+            lo = lo.min(super::flip::min_angle(p, &a, &b));
+        }
+        lo
     }
 
     /// Relaxed and projected position of interior vertex `v`, with its M1 face.
