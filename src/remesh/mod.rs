@@ -3,19 +3,22 @@
 //!
 //! Follows Botsch & Kobbelt, *A remeshing approach to multiresolution modeling* (SGP 2004), as
 //! pmp-library's `uniform_remeshing` and CGAL's `isotropic_remeshing` implement it. Each iteration:
-//! 1. split edges longer than 4/3 L at their midpoint ([`split`]),
+//! 1. split edges longer than 4/3 L at their midpoint (`split.rs`),
 //! 2. collapse edges shorter than 4/5 L unless that creates an edge longer than 4/3 L, folds a face or
-//!    breaks the link condition ([`collapse`]),
+//!    breaks the link condition (`collapse.rs`),
 //! 3. flip edges that bring vertex valences closer to their targets: 6 inside, and on the boundary
 //!    one more than the number of 60-degree wedges in the vertex's interior angle (4 on a straight
-//!    boundary, 2 at a sharp corner) ([`flip`]),
-//! 4. tangential relaxation: area-weighted centroid, tangential component only ([`relax`]),
-//! 5. projection onto M1 ([`project`]).
+//!    boundary, 2 at a sharp corner) (`flip.rs`),
+//! 4. tangential relaxation: area-weighted centroid, tangential component only (`relax.rs`),
+//! 5. projection onto M1 (`project.rs`).
 //!
 //! Boundary vertices move only along the boundary polyline of their own loop of M1 (an arc-length
-//! parameter, [`project`]); boundary edges are split and collapsed too, so the boundary gets the same
+//! parameter, `project.rs`); boundary edges are split and collapsed too, so the boundary gets the same
 //! spacing. Corners (boundary turning angle above `feature_angle_deg`) and `fixed_vertices` are
-//! locked: never moved, never collapsed away. A final pass flips edges whose flip raises the smaller
+//! locked: never moved, never collapsed away; so are M1 boundary vertices turning by more than 2
+//! degrees (kinks) where they lie at least 0.51 L apart, so that the output follows a coarse outline
+//! polyline instead of cutting its kinks. After the collapses each boundary run between locked
+//! vertices gets `round(length / L)` edges (`boundary.rs`). A final pass flips edges whose flip raises the smaller
 //! of the two triangles' minimum angles (caps and needles left by the valence flips), relaxes twice
 //! more and flips again.
 //!
@@ -247,7 +250,7 @@ pub(crate) struct Remesher {
     low: f64,
     /// Target edge length L.
     target: f64,
-    /// Set for the relaxation sweeps after the last flips (enables the angle guard of [`relax`]).
+    /// Set for the relaxation sweeps after the last flips (enables the angle guard of `relax.rs`).
     final_phase: bool,
 }
 
