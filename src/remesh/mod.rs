@@ -3,20 +3,24 @@
 //!
 //! Follows Botsch & Kobbelt, *A remeshing approach to multiresolution modeling* (SGP 2004), as
 //! pmp-library's `uniform_remeshing` and CGAL's `isotropic_remeshing` implement it. Each iteration:
-//! 1. split edges longer than 4/3 L at their midpoint ([`split`]),
+//! 1. split edges longer than 4/3 L at their midpoint (`split.rs`),
 //! 2. collapse edges shorter than 4/5 L unless that creates an edge longer than 4/3 L, folds a face or
-//!    breaks the link condition ([`collapse`]),
+//!    breaks the link condition (`collapse.rs`),
 //! 3. flip edges that bring vertex valences closer to their targets: 6 inside, and on the boundary
 //!    one more than the number of 60-degree wedges in the vertex's interior angle (4 on a straight
-//!    boundary, 2 at a sharp corner) ([`flip`]),
-//! 4. tangential relaxation: area-weighted centroid, tangential component only ([`relax`]),
-//! 5. projection onto M1 ([`project`]).
+//!    boundary, 2 at a sharp corner) (`flip.rs`),
+//! 4. tangential relaxation: area-weighted centroid, tangential component only (`relax.rs`),
+//! 5. projection onto M1 (`project.rs`).
 //!
 //! Boundary vertices move only along the boundary polyline of their own loop of M1 (an arc-length
-//! parameter, [`project`]); boundary edges are split and collapsed too, so the boundary gets the same
+//! parameter, `project.rs`); boundary edges are split and collapsed too, so the boundary gets the same
 //! spacing. Corners (boundary turning angle above `feature_angle_deg`) and `fixed_vertices` are
-//! locked: never moved, never collapsed away. A final pass flips edges whose flip raises the smaller
-//! of the two triangles' minimum angles (caps and needles left by the valence flips).
+//! locked: never moved, never collapsed away; so are M1 boundary vertices turning by more than 2
+//! degrees (kinks) where they lie at least 0.51 L apart, so that the output follows a coarse outline
+//! polyline instead of cutting its kinks. After the collapses each boundary run between locked
+//! vertices gets `round(length / L)` edges (`boundary.rs`). A final pass flips edges whose flip raises the smaller
+//! of the two triangles' minimum angles (caps and needles left by the valence flips), relaxes twice
+//! more and flips again.
 //!
 //! Ears (a face with two boundary edges at a non-corner vertex) are avoided: a flip never leaves a
 //! boundary vertex with fewer edges than its target allows, and the link condition refuses collapses
@@ -101,6 +105,11 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
     let mut r = Remesher::new(mesh, &topo, &curves, opts);
     for _ in 0..opts.iterations {
         r.iterate(opts.relaxation_steps);
+    }
+    r.improve_angles();
+    r.final_phase = true;
+    for _ in 0..FINAL_RELAXATION_SWEEPS {
+        r.relax_and_project();
     }
     r.improve_angles();
     let (out, map) = r.mesh.to_trimesh();
@@ -207,10 +216,19 @@ fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, loc
     kept
 }
 
+/// Relaxation sweeps after the last iteration's angle-improving flips (measured: edge-length CoV
+/// 0.0754 -> 0.0745 on the case study, lower on every built-in roof), followed by one more round of
+/// angle-improving flips.
+const FINAL_RELAXATION_SWEEPS: u32 = 2;
+
+/// Smallest number of vertices (or samples) a parallel task handles: below it rayon's task overhead
+/// outweighs the work, so small meshes run on one thread.
+const PARALLEL_CHUNK: usize = 4096;
+
 /// Turning angle (degrees) above which a boundary vertex of M1 is kept as a node (see [`kinks`]).
 const KINK_DEG: f64 = 2.0;
 /// Minimum arc-length spacing between kept boundary nodes, in units of the target length.
-const KINK_SPACING: f64 = 0.52;
+const KINK_SPACING: f64 = 0.51;
 
 /// The working state: the dynamic mesh M2, per-vertex boundary and lock attributes, and M1.
 pub(crate) struct Remesher {
@@ -232,6 +250,8 @@ pub(crate) struct Remesher {
     low: f64,
     /// Target edge length L.
     target: f64,
+    /// Set for the relaxation sweeps after the last flips (enables the angle guard of `relax.rs`).
+    final_phase: bool,
 }
 
 impl Remesher {
@@ -267,6 +287,7 @@ impl Remesher {
             high: 4.0 / 3.0 * l,
             low: 4.0 / 5.0 * l,
             target: l,
+            final_phase: false,
         }
     }
 
