@@ -84,3 +84,35 @@ fn shape_genes_move_the_roof_but_not_its_outline() {
         assert!(d < 1e-6 * 1.8, "boundary node {n} is {d} m off the original outline");
     }
 }
+
+/// Paper section 4: a short NSGA-II run of the case study gives a front of valid designs from the
+/// most uniform to the stiffest; the same seed gives the same front on 1 and 2 threads.
+#[test]
+fn case_study_front_is_valid_wide_and_thread_independent() {
+    use shellgrid::optimize::{optimize, OptimizeOptions};
+    let p = case_study();
+    let opts = OptimizeOptions { population: 32, generations: 20, seed: 7, ..OptimizeOptions::default() };
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| optimize(&p, &opts, |_| std::ops::ControlFlow::Continue(()))).unwrap()
+    };
+    let one = run(1);
+    let front: Vec<_> = one.front_records().collect();
+    assert!(front.len() >= 15, "front of {} designs", front.len());
+    assert!(front.iter().all(|r| r.evaluation.is_feasible()), "every front design is a valid grid");
+    let cov: Vec<f64> = front.iter().map(|r| r.evaluation.objectives[0]).collect();
+    let energy: Vec<f64> = front.iter().map(|r| r.evaluation.objectives[1]).collect();
+    let all = &one.history.records;
+    let best_cov =
+        all.iter().filter(|r| r.evaluation.is_feasible()).map(|r| r.evaluation.objectives[0]).fold(f64::MAX, f64::min);
+    let best_energy =
+        all.iter().filter(|r| r.evaluation.is_feasible()).map(|r| r.evaluation.objectives[1]).fold(f64::MAX, f64::min);
+    assert!(cov.iter().cloned().fold(f64::MAX, f64::min) <= best_cov, "the front reaches the most uniform design");
+    assert!(energy.iter().cloned().fold(f64::MAX, f64::min) <= best_energy, "the front reaches the stiffest design");
+    let two = run(2);
+    assert_eq!(one.front, two.front);
+    assert_eq!(
+        one.history.records.iter().map(|r| r.evaluation.objectives.clone()).collect::<Vec<_>>(),
+        two.history.records.iter().map(|r| r.evaluation.objectives.clone()).collect::<Vec<_>>()
+    );
+}

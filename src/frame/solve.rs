@@ -10,8 +10,10 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky, SymbolicCholeskyRaw,
+    SymmetricOrdering,
 };
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 use serde::Serialize;
@@ -40,13 +42,16 @@ impl Factor {
     pub fn analyse(pattern: &Pattern) -> Result<Arc<SymbolicCholesky<usize>>> {
         let sym = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, &pattern.col_ptr, None, &pattern.row_idx);
         let perm = PermRef::new_checked(&pattern.perm, &pattern.perm_inv, pattern.n);
-        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Custom(perm), Default::default())
-            .map(Arc::new)
-            .map_err(|e| Error::SingularFrame {
-                node: 0,
-                dof: 0,
-                reason: format!("symbolic factorisation failed: {e:?}"),
-            })
+        // Frame matrices come in dense 6 x 6 node blocks: the supernodal factorisation (dense kernels
+        // on column blocks) beats the simplicial one already for a few hundred nodes (measured 4x on
+        // the case-study grid), so it is forced rather than left to faer's flop-ratio heuristic.
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+            ..Default::default()
+        };
+        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Custom(perm), params).map(Arc::new).map_err(
+            |e| Error::SingularFrame { node: 0, dof: 0, reason: format!("symbolic factorisation failed: {e:?}") },
+        )
     }
 
     /// Numeric factorisation of the matrix with upper-triangle `values` on `pattern`.

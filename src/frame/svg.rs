@@ -24,7 +24,13 @@ fn utilisation_colour(u: f64) -> String {
 
 /// The SVG document. `mesh` is the analysed grid (model units), `model_unit_m` its unit; members
 /// are `mesh.edges()` in order, as in the analysis.
-pub fn deformed_svg(mesh: &TriMesh, model_unit_m: f64, case: &CaseResult, supports: &[PlacedSupport], title: &str) -> String {
+pub fn deformed_svg(
+    mesh: &TriMesh,
+    model_unit_m: f64,
+    case: &CaseResult,
+    supports: &[PlacedSupport],
+    title: &str,
+) -> String {
     let members = mesh.edges();
     let span = mesh.bbox().plan_diagonal();
     let max_d = case.max_displacement_m / model_unit_m;
@@ -33,7 +39,13 @@ pub fn deformed_svg(mesh: &TriMesh, model_unit_m: f64, case: &CaseResult, suppor
         .positions
         .iter()
         .zip(&case.displacements)
-        .map(|(p, d)| Point::new(p.x + scale * d[0] / model_unit_m, p.y + scale * d[1] / model_unit_m, p.z + scale * d[2] / model_unit_m))
+        .map(|(p, d)| {
+            Point::new(
+                p.x + scale * d[0] / model_unit_m,
+                p.y + scale * d[1] / model_unit_m,
+                p.z + scale * d[2] / model_unit_m,
+            )
+        })
         .collect();
     let before: Vec<[f64; 2]> = mesh.positions.iter().map(axonometric).collect();
     let after: Vec<[f64; 2]> = deformed.iter().map(axonometric).collect();
@@ -70,11 +82,7 @@ pub fn deformed_svg(mesh: &TriMesh, model_unit_m: f64, case: &CaseResult, suppor
     }
     for sup in supports {
         let p = xy(after[sup.node as usize]);
-        let _ = writeln!(
-            s,
-            r#"<path d="M {:.2} {:.2} l -6 10 l 12 0 z" fill="black"/>"#,
-            p[0], p[1]
-        );
+        let _ = writeln!(s, r#"<path d="M {:.2} {:.2} l -6 10 l 12 0 z" fill="black"/>"#, p[0], p[1]);
     }
     let y0 = height - LEGEND + 15.0;
     let _ = writeln!(s, r#"<text x="{MARGIN}" y="{y0:.0}">{}</text>"#, escape(title));
@@ -89,10 +97,16 @@ pub fn deformed_svg(mesh: &TriMesh, model_unit_m: f64, case: &CaseResult, suppor
     );
     for (i, u) in [0.0, 0.25, 0.5, 0.75, 1.0].iter().enumerate() {
         let x = MARGIN + 60.0 * i as f64;
-        let _ = writeln!(s, r#"<rect x="{x:.0}" y="{:.0}" width="50" height="10" fill="{}"/>"#, y0 + 30.0, utilisation_colour(*u));
+        let _ = writeln!(
+            s,
+            r#"<rect x="{x:.0}" y="{:.0}" width="50" height="10" fill="{}"/>"#,
+            y0 + 30.0,
+            utilisation_colour(*u)
+        );
         let _ = writeln!(s, r#"<text x="{x:.0}" y="{:.0}">{u:.2}</text>"#, y0 + 54.0);
     }
-    let _ = writeln!(s, r#"<text x="{:.0}" y="{:.0}">utilisation; triangles: supports</text>"#, MARGIN + 310.0, y0 + 40.0);
+    let _ =
+        writeln!(s, r#"<text x="{:.0}" y="{:.0}">utilisation; triangles: supports</text>"#, MARGIN + 310.0, y0 + 40.0);
     let _ = writeln!(s, "</svg>");
     s
 }

@@ -16,8 +16,8 @@ use shellgrid::optimize::{optimize, pick_designs, OptimizeOptions};
 use shellgrid::prepare::PrepareOptions;
 use shellgrid::surface::{Surface, SurfaceOptions};
 use shellgrid::surfaces::{self, BuiltinSurface};
-use shellgrid::TriMesh;
 use shellgrid::Error;
+use shellgrid::TriMesh;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -110,8 +110,12 @@ fn step_validate(demo: &mut Demo) -> Result<String, Error> {
 /// Remeshes and flattens the roof; writes `m2.obj` (the isotropic mesh) and `mp.obj` (the flat mesh).
 fn step_prepare(demo: &mut Demo) -> Result<String, Error> {
     let options = SurfaceOptions { model_unit_m: demo.roof.model_unit_m, ..SurfaceOptions::default() };
-    let (surface, report) = Surface::prepare(&demo.roof.mesh, &PrepareOptions::for_grid_length(CASE_STUDY_LENGTH_MM, options))?;
-    let flat = TriMesh::new(surface.uv().iter().map(|p| Point::new(p[0], p[1], 0.0)).collect(), surface.m2().triangles.clone());
+    let (surface, report) =
+        Surface::prepare(&demo.roof.mesh, &PrepareOptions::for_grid_length(CASE_STUDY_LENGTH_MM, options))?;
+    let flat = TriMesh::new(
+        surface.uv().iter().map(|p| Point::new(p[0], p[1], 0.0)).collect(),
+        surface.m2().triangles.clone(),
+    );
     for (name, mesh) in [("m2.obj", surface.m2()), ("mp.obj", &flat)] {
         let path = demo.dir.join(name);
         io::write_obj(&path, mesh, &io::ObjExtras::default())?;
@@ -121,7 +125,10 @@ fn step_prepare(demo: &mut Demo) -> Result<String, Error> {
     common::write_json(&path, &report)?;
     demo.files.push(path);
     let remesh = report.remesh.as_ref().map_or(String::new(), |r| {
-        format!("M2 {} faces, edge CoV {:.3}, min angle {:.1} deg; ", r.faces, r.quality.edge_length_cov, r.quality.angle_min_deg)
+        format!(
+            "M2 {} faces, edge CoV {:.3}, min angle {:.1} deg; ",
+            r.faces, r.quality.edge_length_cov, r.quality.angle_min_deg
+        )
     });
     let f = &report.flatten;
     let summary = format!(
@@ -177,7 +184,10 @@ fn step_analyze(demo: &mut Demo) -> Result<String, Error> {
     let case = &result.cases[0];
     let path = demo.dir.join("deformed.svg");
     let title = "case study under 1.0 kN/m2, six hinged supports, H250x120x6x8 6061-T6";
-    shellgrid::grid::write::write_text(&path, &frame::svg::deformed_svg(&mesh, grid.model_unit_m, case, &result.supports, title))?;
+    shellgrid::grid::write::write_text(
+        &path,
+        &frame::svg::deformed_svg(&mesh, grid.model_unit_m, case, &result.supports, title),
+    )?;
     demo.files.push(path);
     let path = demo.dir.join("fe-model.json");
     frame::write_fe_model(&result, grid.model_unit_m, &path)?;

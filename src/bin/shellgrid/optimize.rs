@@ -155,7 +155,12 @@ pub fn run(args: Args) -> CliResult {
 }
 
 /// Writes every pick's grid: `A1.obj` (faces and members), `A1_plan.svg`, `A1_axonometric.svg`.
-pub fn write_pick_designs(dir: &std::path::Path, problem: &GridProblem, result: &RunResult, picks: &[Pick]) -> CliResult {
+pub fn write_pick_designs(
+    dir: &std::path::Path,
+    problem: &GridProblem,
+    result: &RunResult,
+    picks: &[Pick],
+) -> CliResult {
     use shellgrid::grid::{svg, write};
     for pick in picks {
         let record = &result.history.records[result.front[pick.index]];
