@@ -24,6 +24,8 @@ pub mod surface;
 pub use error::{Error, Result};
 pub use mesh::{MeshInfo, Topology, TriMesh};
 // [stage re-exports]
+pub use grid::{Grid, GridParams};
+pub use surface::{GridReport, Surface, SurfaceOptions};
 
 /// Crate version (from Cargo.toml).
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -123,10 +123,12 @@ fn property_random_genes_never_fail_or_break_an_invariant() {
     // 1,000 parameter sets per roof in release builds (`cargo test --release --test grid`), fewer
     // in debug builds.
     let n = if cfg!(debug_assertions) { 25 } else { 1000 };
+    // SHELLGRID_PROPERTY_SEED explores other seeds; the default one is the recorded run.
+    let seed: u64 = std::env::var("SHELLGRID_PROPERTY_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(0x5EED_0000);
     for (k, name) in surfaces::NAMES.iter().enumerate() {
         let s = surface(name);
         let l0 = surfaces::builtin_cached(name).unwrap().grid_length;
-        let mut rng = SplitMix(0x5EED_0000 + k as u64);
+        let mut rng = SplitMix(seed + k as u64);
         for i in 0..n {
             let l = l0 * (0.95 + 0.1 * rng.unit());
             let p = params(l, 60.0 * rng.unit(), l * (2.0 * rng.unit() - 1.0), l * (2.0 * rng.unit() - 1.0));

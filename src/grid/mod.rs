@@ -4,6 +4,8 @@
 pub mod svg;
 pub mod write;
 
+pub use crate::metrics::summary_table;
+
 use crate::error::{Error, Result};
 use crate::mesh::Point;
 use crate::smooth::SmoothOptions;

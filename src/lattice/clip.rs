@@ -8,10 +8,17 @@
 //!    triangles form one fan of 2 to 6 triangles (interior angle 120 to 240 degrees before
 //!    snapping, or a full interior hexagon):
 //!    - a node with a single kept triangle (a spike that would become a sliver) loses it;
-//!    - a node with five (a notch) gets the sixth, so it becomes a regular interior node;
+//!    - a node with five (a notch) gets the sixth, so it becomes a regular interior node, unless
+//!      the node is shallow (closer than `l / 4` to the outline: a reflex corner), where filling
+//!      would cover the outside; then it loses the two triangles beside the gap instead;
 //!    - a node whose triangles form several fans (a bow-tie) gets its smallest gap filled when that
-//!      gap is at most two triangles, otherwise loses its smallest fan.
-//! 3. Only the largest edge-connected component is kept.
+//!      gap is at most two triangles and the node is not shallow, otherwise loses its smallest fan.
+//! 3. **Depth check**: a node with a full fan (a future interior node) must lie at least `l / 4`
+//!    from the outline; closer (only possible near reflex corners and tight curves, since a full fan
+//!    puts a node at least `l / 2` inside a straight edge), the fan triangles on the outer side of
+//!    the outline there (centroid beyond the node along the outward normal) are dropped, so the node
+//!    becomes a boundary node and is snapped.
+//! 4. Only the largest edge-connected component is kept.
 //!
 //! The kept set is stored on a dense window of the lattice in axial coordinates.
 
@@ -35,6 +42,10 @@ pub struct ClipCounts {
     pub bowties_fixed: usize,
     /// Triangles dropped with smaller components.
     pub component_triangles_dropped: usize,
+    /// Full-fan nodes too close to the outline opened by the depth check.
+    pub shallow_nodes_opened: usize,
+    /// Notches at shallow nodes opened instead of filled.
+    pub notches_opened: usize,
 }
 
 /// A window `[amin, amin + w) x [bmin, bmin + h)` of lattice triangles with a kept flag each.
@@ -140,12 +151,12 @@ pub(crate) fn centroid_rule(frame: &LatticeFrame, domain: &PlanarDomain) -> Kept
 }
 
 /// Runs the clean-up and component filter until stable.
-pub(crate) fn clean_up(set: &mut KeptSet, counts: &mut ClipCounts) {
+pub(crate) fn clean_up(set: &mut KeptSet, counts: &mut ClipCounts, shallow: &dyn Fn(i32, i32) -> bool) {
     for _round in 0..64 {
         let mut changed = false;
         for b in set.bmin..=set.bmin + set.h {
             for a in set.amin..=set.amin + set.w {
-                changed |= fix_node(set, a, b, counts);
+                changed |= fix_node(set, a, b, counts, shallow);
             }
         }
         changed |= keep_largest_component(set, counts);
@@ -155,8 +166,56 @@ pub(crate) fn clean_up(set: &mut KeptSet, counts: &mut ClipCounts) {
     }
 }
 
+/// Nodes closer than this times `l` to the outline are shallow.
+pub(crate) const SHALLOW_DEPTH: f64 = 0.25;
+
+/// True when lattice node `(a, b)` is shallow.
+pub(crate) fn is_shallow(frame: &LatticeFrame, domain: &PlanarDomain, a: i32, b: i32) -> bool {
+    domain.project(frame.node(a, b)).distance < SHALLOW_DEPTH * frame.length
+}
+
+/// The depth check (rule 3) on the first layer of full-fan nodes; returns true when it opened one.
+pub(crate) fn open_shallow_nodes(
+    set: &mut KeptSet,
+    frame: &LatticeFrame,
+    domain: &PlanarDomain,
+    counts: &mut ClipCounts,
+) -> bool {
+    let mut shallow = Vec::new();
+    for b in set.bmin..=set.bmin + set.h {
+        for a in set.amin..=set.amin + set.w {
+            if set.fan_mask(a, b) != 63 {
+                continue;
+            }
+            let first_layer = [(1, 0), (0, 1), (-1, 1), (-1, 0), (0, -1), (1, -1)]
+                .iter()
+                .any(|(da, db)| set.fan_mask(a + da, b + db) != 63);
+            if !first_layer {
+                continue;
+            }
+            let p = frame.node(a, b);
+            let q = domain.project(p);
+            if q.distance < SHALLOW_DEPTH * frame.length {
+                shallow.push((a, b, p, domain.outward_normal(q.loop_index, q.s)));
+            }
+        }
+    }
+    for &(a, b, p, n) in &shallow {
+        for t in set.fan(a, b).into_iter().flatten() {
+            let (ta, tb, kind) = set.key(t);
+            let c = KeptSet::corners(ta, tb, kind).map(|(x, y)| frame.node(x, y));
+            let centroid = [(c[0][0] + c[1][0] + c[2][0]) / 3.0, (c[0][1] + c[1][1] + c[2][1]) / 3.0];
+            if (centroid[0] - p[0]) * n[0] + (centroid[1] - p[1]) * n[1] > 0.0 {
+                set.kept[t] = false;
+            }
+        }
+        counts.shallow_nodes_opened += 1;
+    }
+    !shallow.is_empty()
+}
+
 /// Fixes one node's fan; returns true when something changed.
-fn fix_node(set: &mut KeptSet, a: i32, b: i32, counts: &mut ClipCounts) -> bool {
+fn fix_node(set: &mut KeptSet, a: i32, b: i32, counts: &mut ClipCounts, shallow: &dyn Fn(i32, i32) -> bool) -> bool {
     let mask = set.fan_mask(a, b);
     if mask == 0 || mask == 63 {
         return false;
@@ -180,6 +239,11 @@ fn fix_node(set: &mut KeptSet, a: i32, b: i32, counts: &mut ClipCounts) -> bool 
     }
     if count == 5 {
         let missing = (!mask & 63).trailing_zeros() as usize;
+        if shallow(a, b) {
+            set_bits(set, &[(missing + 1) % 6, (missing + 5) % 6], false);
+            counts.notches_opened += 1;
+            return true;
+        }
         if set_bits(set, &[missing], true) {
             counts.notches_filled += 1;
             return true;
@@ -192,7 +256,7 @@ fn fix_node(set: &mut KeptSet, a: i32, b: i32, counts: &mut ClipCounts) -> bool 
     }
     counts.bowties_fixed += 1;
     let smallest_gap = runs.iter().filter(|r| !r.1).min_by_key(|r| (r.2.len(), r.2[0])).expect("a bow-tie has gaps");
-    if smallest_gap.2.len() <= 2 && set_bits(set, &smallest_gap.2.clone(), true) {
+    if smallest_gap.2.len() <= 2 && !shallow(a, b) && set_bits(set, &smallest_gap.2.clone(), true) {
         return true;
     }
     let smallest_fan = runs.iter().filter(|r| r.1).min_by_key(|r| (r.2.len(), r.2[0])).expect("a bow-tie has fans");
@@ -264,6 +328,50 @@ mod tests {
         assert!(r.iter().any(|r| r.1 && r.2 == vec![4, 5, 0, 1]));
         assert!(r.iter().any(|r| !r.1 && r.2 == vec![2, 3]));
         assert_eq!(runs(0b010101).iter().filter(|r| r.1).count(), 3);
+    }
+
+    fn empty_set() -> KeptSet {
+        KeptSet { amin: -4, bmin: -4, w: 8, h: 8, kept: vec![false; 128] }
+    }
+
+    fn keep(set: &mut KeptSet, tris: &[(i32, i32, usize)]) {
+        for &(a, b, k) in tris {
+            let t = set.index(a, b, k).unwrap();
+            set.kept[t] = true;
+        }
+    }
+
+    #[test]
+    fn clean_up_drops_spikes_fills_notches_and_splits_bowties() {
+        // A full hexagon around (0, 0) minus one triangle (a notch) plus a spike triangle far away
+        // that is its own component.
+        let mut set = empty_set();
+        let fan: Vec<(i32, i32, usize)> = set.fan(0, 0).iter().skip(1).map(|t| set.key(t.unwrap())).collect();
+        keep(&mut set, &fan);
+        keep(&mut set, &[(2, 2, UP)]);
+        let mut counts = ClipCounts::default();
+        clean_up(&mut set, &mut counts, &|_, _| false);
+        assert_eq!(set.fan_mask(0, 0), 63, "the notch is filled");
+        assert_eq!(counts.notches_filled, 1);
+        assert!(!set.kept[set.index(2, 2, UP).unwrap()], "the lone triangle is dropped");
+        // Hexagons around (1, 0) and (-1, 0) touch only at node (0, 0) (a bow-tie with two gaps of
+        // one triangle): a gap is filled, then the notch, so (0, 0) becomes interior.
+        let mut set = empty_set();
+        for centre in [(1, 0), (-1, 0)] {
+            let hex: Vec<(i32, i32, usize)> = set.fan(centre.0, centre.1).iter().map(|t| set.key(t.unwrap())).collect();
+            keep(&mut set, &hex);
+        }
+        assert_eq!(set.fan_mask(0, 0), 0b101101);
+        let mut counts = ClipCounts::default();
+        clean_up(&mut set, &mut counts, &|_, _| false);
+        assert!(counts.bowties_fixed >= 1 && counts.notches_filled >= 1, "{counts:?}");
+        assert_eq!(set.fan_mask(0, 0), 63);
+        for b in -3..4 {
+            for a in -3..4 {
+                let m = set.fan_mask(a, b);
+                assert!(m == 0 || (m.count_ones() >= 2 && runs(m).iter().filter(|r| r.1).count() == 1) || m == 63);
+            }
+        }
     }
 
     #[test]

@@ -243,6 +243,23 @@ impl PlanarDomain {
         [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
     }
 
+    /// Unit outward normal of loop `k` at arc length `s` (the domain lies left of every loop, so
+    /// the outward normal is the tangent turned clockwise).
+    pub fn outward_normal(&self, k: usize, s: f64) -> Uv {
+        let len = self.loop_length(k);
+        let s = s.rem_euclid(len);
+        let arc = &self.arc[k];
+        let i = (arc.partition_point(|&a| a <= s).max(1) - 1).min(arc.len() - 2);
+        let l = &self.loops[k];
+        let t = sub(l[(i + 1) % l.len()], l[i]);
+        let n = t[0].hypot(t[1]);
+        if n > 0.0 {
+            [t[1] / n, -t[0] / n]
+        } else {
+            [0.0, 0.0]
+        }
+    }
+
     /// Arc-length parameters of the corners of loop `k`, increasing.
     pub fn corner_params(&self, k: usize) -> Vec<f64> {
         self.corners[k].iter().enumerate().filter(|(_, &c)| c).map(|(i, _)| self.arc[k][i]).collect()
@@ -313,6 +330,8 @@ mod tests {
         assert_eq!(d.corner_list(0), vec![(1.0, 90.0), (3.0, 90.0)]);
         assert_eq!(d.point_at(0, 1.5), [0.5, 1.0]);
         assert_eq!(d.point_at(0, -0.5), [0.5, 0.0]);
+        assert_eq!(d.outward_normal(0, 3.5), [0.0, -1.0]);
+        assert_eq!(d.outward_normal(0, 0.5), [1.0, 0.0]);
         let h = d.project([0.5, -2.0]);
         assert_eq!((h.loop_index, h.s, h.uv, h.distance), (0, 3.5, [0.5, 0.0], 2.0));
         assert!(d.contains([0.2, 0.7], 0.0) && !d.contains([1.2, 0.7], 0.1));

@@ -66,7 +66,14 @@ pub fn build(domain: &PlanarDomain, params: &LatticeParams) -> Result<(PlanarGri
         Error::NoFaceSurvives { length: frame.length, width: umax - umin, height: vmax - vmin }
     };
     for round in 0..=snap::MAX_REPAIR_ROUNDS {
-        clip::clean_up(&mut set, &mut clip_counts);
+        let shallow = |a: i32, b: i32| clip::is_shallow(&frame, domain, a, b);
+        clip::clean_up(&mut set, &mut clip_counts, &shallow);
+        for _ in 0..16 {
+            if !clip::open_shallow_nodes(&mut set, &frame, domain, &mut clip_counts) {
+                break;
+            }
+            clip::clean_up(&mut set, &mut clip_counts, &shallow);
+        }
         if !set.kept.iter().any(|k| *k) {
             return Err(no_face());
         }
@@ -91,4 +98,117 @@ pub fn build(domain: &PlanarDomain, params: &LatticeParams) -> Result<(PlanarGri
         }
     }
     unreachable!("the repair loop returns in its last round")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::{Point, TriMesh};
+
+    /// An `n x m` grid of unit squares (two triangles each) at z = 0, without the squares in `hole`.
+    fn squares(n: u32, m: u32, hole: Option<(u32, u32, u32, u32)>) -> TriMesh {
+        let mut positions = Vec::new();
+        for j in 0..=m {
+            for i in 0..=n {
+                positions.push(Point::new(i as f64, j as f64, 0.0));
+            }
+        }
+        let id = |i: u32, j: u32| j * (n + 1) + i;
+        let mut triangles = Vec::new();
+        for j in 0..m {
+            for i in 0..n {
+                if hole.is_some_and(|(i0, i1, j0, j1)| i >= i0 && i < i1 && j >= j0 && j < j1) {
+                    continue;
+                }
+                triangles.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                triangles.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        let mut mesh = TriMesh::new(positions, triangles);
+        mesh.compact();
+        mesh
+    }
+
+    fn check_grid(domain: &PlanarDomain, grid: &PlanarGrid, params: &LatticeParams) {
+        let frame = LatticeFrame::new(params, domain).unwrap();
+        let flags = grid.node_flags();
+        for (v, &[a, b]) in grid.lattice.iter().enumerate() {
+            let p = grid.uv[v];
+            if flags[v] == 0 {
+                assert_eq!(p, frame.node(a, b), "interior nodes keep their lattice position");
+            } else {
+                assert!(domain.project(p).distance < 1e-9, "boundary node {v} on the outline");
+            }
+        }
+        for t in &grid.triangles {
+            let [a, b, c] = t.map(|v| grid.uv[v as usize]);
+            assert!(domain::cross(domain::sub(b, a), domain::sub(c, a)) > 0.0, "counter-clockwise");
+            assert!(min_angle_deg([a, b, c]) > 10.0);
+        }
+        // every outline corner is a node
+        for (k, l) in domain.loops.iter().enumerate() {
+            for (i, p) in l.iter().enumerate() {
+                if domain.corners[k][i] {
+                    assert!(grid.uv.iter().any(|q| domain::dist(*p, *q) < 1e-12), "corner {p:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rectangle_is_covered_with_corners_as_nodes() {
+        let domain = PlanarDomain::plan_projection(&squares(12, 8, None), 30.0).unwrap();
+        assert_eq!(domain.corners[0].iter().filter(|c| **c).count(), 4);
+        for angle in [0.0, 13.0, 30.0, 44.0] {
+            let params = LatticeParams { length: 1.1, angle_deg: angle, dx: 0.2, dy: -0.4, ..Default::default() };
+            let (grid, report) = build(&domain, &params).unwrap();
+            assert_eq!(grid.loops.len(), 1);
+            assert_eq!(report.snap.corners_pinned, 4);
+            check_grid(&domain, &grid, &params);
+            let area: f64 = grid
+                .triangles
+                .iter()
+                .map(|t| {
+                    let [a, b, c] = t.map(|v| grid.uv[v as usize]);
+                    0.5 * domain::cross(domain::sub(b, a), domain::sub(c, a))
+                })
+                .sum();
+            assert!((area - 96.0).abs() < 1e-9, "B3 covers the rectangle exactly: {area}");
+        }
+    }
+
+    #[test]
+    fn hole_gets_its_own_loop() {
+        let domain = PlanarDomain::plan_projection(&squares(14, 10, Some((5, 9, 3, 7))), 30.0).unwrap();
+        assert_eq!(domain.loops.len(), 2);
+        let params = LatticeParams { length: 1.0, angle_deg: 7.0, ..Default::default() };
+        let (grid, report) = build(&domain, &params).unwrap();
+        assert_eq!(grid.loops.len(), 2);
+        assert_eq!(report.snap.uncovered_loops, 0);
+        assert_eq!(report.snap.corners_pinned, 8);
+        check_grid(&domain, &grid, &params);
+    }
+
+    #[test]
+    fn counts_and_lengths_are_checked() {
+        let domain = PlanarDomain::plan_projection(&squares(12, 8, None), 30.0).unwrap();
+        let auto = LatticeFrame::new(&LatticeParams { length: 1.0, ..Default::default() }, &domain).unwrap();
+        assert_eq!((auto.nx, auto.ny), (auto.nx_needed + 2, auto.ny_needed + 2));
+        let exact = LatticeParams { length: 1.0, nx: auto.nx_needed, ny: auto.ny_needed, ..Default::default() };
+        assert!(build(&domain, &exact).is_ok());
+        let short = LatticeParams { nx: auto.nx_needed - 1, ..exact };
+        assert!(matches!(build(&domain, &short), Err(Error::LatticeTooSmall { .. })));
+        assert!(matches!(
+            build(&domain, &LatticeParams { length: 50.0, ..Default::default() }),
+            Err(Error::NoFaceSurvives { .. })
+        ));
+        assert!(matches!(
+            build(&domain, &LatticeParams { length: 1e-4, ..Default::default() }),
+            Err(Error::TooLarge { .. })
+        ));
+        assert!(matches!(
+            build(&domain, &LatticeParams { length: -1.0, ..Default::default() }),
+            Err(Error::InvalidGridLength { .. })
+        ));
+    }
 }

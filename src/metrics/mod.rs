@@ -356,4 +356,44 @@ mod tests {
         assert_eq!(length_types(&[1.0, 1.0005, 1.0011, 2.0], 0.001), 3);
         assert_eq!(length_types(&[], 0.001), 0);
     }
+
+    #[test]
+    fn summary_table_lists_headline_rows_in_millimetres() {
+        let mut m = GridMetrics::default();
+        m.members = member_stats(&[1.9, 2.1]);
+        m.nodes.count = 7;
+        let t = summary_table(&m, 1.0);
+        assert!(t.contains("member length mean [mm]") && t.contains("2000.0"), "{t}");
+        assert!(t.contains("member length CoV r") && t.contains("0.0500"), "{t}");
+        assert!(t.lines().all(|l| l.len() > 10) && t.lines().count() >= 13);
+    }
+
+    /// A regular hexagon fan (centre + 6 nodes on the unit circle) as a grid.
+    fn hexagon(z_centre: f64) -> Grid {
+        let mut positions = vec![Point::new(0.0, 0.0, z_centre)];
+        for k in 0..6 {
+            let a = k as f64 * std::f64::consts::FRAC_PI_3;
+            positions.push(Point::new(a.cos(), a.sin(), 0.0));
+        }
+        let triangles = (0..6u32).map(|k| [0, 1 + k, 1 + (k + 1) % 6]).collect();
+        let boundary = vec![crate::grid::GridBoundary { nodes: (1..7).collect(), corners: vec![false; 6] }];
+        Grid::new(positions, triangles, boundary, 1.0, crate::grid::GridParams::with_length(1.0))
+    }
+
+    #[test]
+    fn regular_hexagon_closed_form() {
+        let m = GridMetrics::compute(&hexagon(0.0), None, &MetricsOptions::default());
+        assert_eq!((m.members.count, m.triangles.count, m.nodes.interior), (12, 6, 1));
+        assert!(m.members.cov < 1e-12 && (m.members.mean - 1.0).abs() < 1e-12);
+        assert!((m.triangles.shape_mean - 1.0).abs() < 1e-12 && (m.triangles.min_angle_deg - 60.0).abs() < 1e-9);
+        assert!(m.nodes.kink_max_deg < 1e-6 && m.nodes.irregular_interior.is_empty());
+        assert_eq!(m.nodes.valence_histogram.get(&6), Some(&1));
+        assert_eq!(m.nodes.valence_histogram.get(&3), Some(&6));
+        assert_eq!((m.types.member_length_types, m.types.node_types), (1, 2));
+        // lifting the centre by h kinks every grid line by 2 atan(h)
+        let m = GridMetrics::compute(&hexagon(0.1), None, &MetricsOptions::default());
+        let expected = 2.0 * 0.1f64.atan().to_degrees();
+        assert!((m.nodes.kink_mean_deg - expected).abs() < 1e-9 && (m.nodes.kink_max_deg - expected).abs() < 1e-9);
+        assert_eq!(m.types.member_length_types, 2);
+    }
 }

@@ -19,8 +19,9 @@
 //! Stage 3 (a quality polish, not in the paper) visits the free nodes of triangles whose smallest
 //! angle is below `polish_angle_deg` (typically the fans at outline corners, where equal lengths
 //! do not mean good angles) and moves each, in its tangent plane or along its boundary curve, by a
-//! compass search that maximises the smallest angle of its triangles (optimisation-based smoothing
-//! in the sense of Freitag and Ollivier-Gooch, 1997). Only strict improvements are taken.
+//! compass search that maximises the smallest angle of its triangles up to `polish_angle_deg`,
+//! equal lengths breaking ties (optimisation-based smoothing in the sense of Freitag and
+//! Ollivier-Gooch, 1997). Only strict improvements are taken.
 
 pub mod project;
 
@@ -93,7 +94,9 @@ pub struct SmoothReport {
     pub cov_r1: f64,
     /// After stage 1.
     pub cov_boundary: f64,
-    /// After stage 2 (R2).
+    /// After stage 2.
+    pub cov_interior: f64,
+    /// After stage 3: R2.
     pub cov_r2: f64,
     /// Sweeps kept in stage 1.
     pub boundary_sweeps: u32,
@@ -301,7 +304,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
     };
     let interior: Vec<usize> = (0..n).filter(|&v| !on_boundary[v]).collect();
     let mut ctx = Sweep { adj: &adj, projector, guard_cos, report: &mut report, tri_cos: Vec::new() };
-    let (sweeps, _) = relax(grid, &mut ctx, opts, opts.interior_iterations, cov, |grid, ctx, strength| {
+    let (sweeps, cov) = relax(grid, &mut ctx, opts, opts.interior_iterations, cov, |grid, ctx, strength| {
         let mean = length_stats(&grid.positions, ctx.adj).0;
         for &v in &interior {
             let p = grid.positions[v];
@@ -315,6 +318,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
         }
     });
     report.interior_sweeps = sweeps;
+    report.cov_interior = cov;
     report.min_angle_before_polish_deg = min_angle_of(grid);
     // Stage 3: quality polish.
     if opts.polish_angle_deg > 0.0 {
@@ -344,7 +348,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
                 break;
             }
             for v in candidates {
-                if polish_node(grid, &adj, projector, v, tangents[v], scale) {
+                if polish_node(grid, &adj, projector, v, tangents[v], scale, polish_cos) {
                     report.polished += 1;
                 }
             }
@@ -363,6 +367,7 @@ fn min_angle_of(grid: &MappedGrid) -> f64 {
 
 /// Compass search on node `v` maximising the smallest angle of its triangles (see stage 3). Returns
 /// true when the node moved.
+#[allow(clippy::too_many_arguments)]
 fn polish_node(
     grid: &mut MappedGrid,
     adj: &Adjacency,
@@ -370,8 +375,12 @@ fn polish_node(
     v: usize,
     boundary: Option<(usize, usize, usize)>,
     scale: f64,
+    target_cos: f64,
 ) -> bool {
-    let score = |grid: &MappedGrid, face: u32| -> f64 {
+    // Score: the cosine of the smallest angle of the node's triangles, capped at the polish target
+    // (angles beyond the target do not count), then the node's spring energy as a tie-break, so a
+    // node moves only as far as its worst triangle needs and otherwise keeps equal lengths.
+    let score = |grid: &MappedGrid, face: u32| -> (f64, f64) {
         let mut worst = -1.0f64;
         for &t in adj.triangles(v) {
             let tri = grid.triangles[t as usize];
@@ -379,12 +388,15 @@ fn polish_node(
             let normal = (b - a).cross(&(c - a));
             let surface = projector.normal(grid.faces[tri[0] as usize]) + projector.normal(face);
             if normal.dot(&surface) <= 0.0 {
-                return f64::INFINITY;
+                return (f64::INFINITY, f64::INFINITY);
             }
             worst = worst.max(max_cos(&grid.positions, tri));
         }
-        worst
+        let p = grid.positions[v];
+        let energy = adj.neighbours(v).iter().map(|&w| ((grid.positions[w as usize] - p).norm() - scale).powi(2)).sum();
+        (worst.max(target_cos), energy)
     };
+    let better = |a: (f64, f64), b: (f64, f64)| a.0 < b.0 - 1e-12 || (a.0 <= b.0 + 1e-12 && a.1 < b.1 * (1.0 - 1e-9));
     let start = grid.positions[v];
     let mut best = (score(grid, grid.faces[v]), start, grid.faces[v]);
     let directions: Vec<Vector> = match boundary {
@@ -419,7 +431,7 @@ fn polish_node(
                 };
                 grid.positions[v] = s.point;
                 let sc = score(grid, s.face);
-                if sc < best.0 - 1e-12 {
+                if better(sc, best.0) {
                     best = (sc, s.point, s.face);
                     improved = true;
                 }
