@@ -359,8 +359,7 @@ mod tests {
 
     #[test]
     fn summary_table_lists_headline_rows_in_millimetres() {
-        let mut m = GridMetrics::default();
-        m.members = member_stats(&[1.9, 2.1]);
+        let mut m = GridMetrics { members: member_stats(&[1.9, 2.1]), ..Default::default() };
         m.nodes.count = 7;
         let t = summary_table(&m, 1.0);
         assert!(t.contains("member length mean [mm]") && t.contains("2000.0"), "{t}");
