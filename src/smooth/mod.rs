@@ -566,3 +566,126 @@ pub(crate) fn max_cos(positions: &[Point], t: [u32; 3]) -> f64 {
     }
     best
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lattice::{self, LatticeParams, PlanarDomain};
+    use crate::mesh::TriMesh;
+
+    /// A tilted plane z = 0.2 x over the 8 x 6 rectangle, as a fine mesh of squares.
+    fn plane() -> TriMesh {
+        let (n, m) = (16u32, 12u32);
+        let mut positions = Vec::new();
+        for j in 0..=m {
+            for i in 0..=n {
+                let (x, y) = (i as f64 * 0.5, j as f64 * 0.5);
+                positions.push(Point::new(x, y, 0.2 * x));
+            }
+        }
+        let id = |i: u32, j: u32| j * (n + 1) + i;
+        let mut triangles = Vec::new();
+        for j in 0..m {
+            for i in 0..n {
+                triangles.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                triangles.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        TriMesh::new(positions, triangles)
+    }
+
+    fn mapped(mesh: &TriMesh, projector: &SurfaceProjector, angle: f64) -> MappedGrid {
+        let domain = PlanarDomain::plan_projection(mesh, 30.0).unwrap();
+        let (planar, _) =
+            lattice::build(&domain, &LatticeParams { length: 0.9, angle_deg: angle, dx: 0.1, ..Default::default() })
+                .unwrap();
+        map_back(&planar, |p| Some(Point::new(p[0], p[1], 0.2 * p[0])), &[0], projector).unwrap()
+    }
+
+    #[test]
+    fn staged_smoothing_lowers_cov_and_keeps_nodes_on_the_plane() {
+        let mesh = plane();
+        let projector = SurfaceProjector::with_default_corners(&mesh).unwrap();
+        for angle in [0.0, 20.0, 41.0] {
+            let mut grid = mapped(&mesh, &projector, angle);
+            let r1 = grid.clone();
+            let report = smooth(&mut grid, &projector, &SmoothOptions::default()).unwrap();
+            assert!(report.cov_r2 < report.cov_r1 && report.cov_interior <= report.cov_boundary, "{report:?}");
+            assert!(report.cov_boundary <= report.cov_r1);
+            assert!(
+                (report.cov_r1 - length_stats(&r1.positions, &Adjacency::new(r1.positions.len(), &r1.triangles)).1)
+                    .abs()
+                    < 1e-15
+            );
+            for p in &grid.positions {
+                assert!((p.z - 0.2 * p.x).abs() < 1e-12, "node off the plane: {p}");
+            }
+            // held corners did not move; boundary nodes stayed on the rectangle's outline
+            for (v, p) in grid.positions.iter().enumerate() {
+                if grid.held[v] {
+                    assert_eq!(*p, r1.positions[v]);
+                }
+            }
+            for l in &grid.loops {
+                for &v in &l.nodes {
+                    let p = grid.positions[v as usize];
+                    let d = p.x.min(8.0 - p.x).min(p.y).min(6.0 - p.y);
+                    assert!(d.abs() < 1e-12, "boundary node off the outline: {p}");
+                }
+            }
+            // no fold: every triangle keeps the plane's normal side
+            let normal = Vector::new(-0.2, 0.0, 1.0);
+            for t in &grid.triangles {
+                let [a, b, c] = t.map(|i| grid.positions[i as usize]);
+                assert!((b - a).cross(&(c - a)).dot(&normal) > 0.0);
+            }
+            assert!(report.min_angle_deg >= 20.0f64.min(report.min_angle_before_polish_deg));
+        }
+    }
+
+    #[test]
+    fn zero_iterations_leave_r1_and_bad_options_are_refused() {
+        let mesh = plane();
+        let projector = SurfaceProjector::with_default_corners(&mesh).unwrap();
+        let mut grid = mapped(&mesh, &projector, 10.0);
+        let r1 = grid.clone();
+        let none = SmoothOptions {
+            boundary_iterations: 0,
+            interior_iterations: 0,
+            polish_angle_deg: 0.0,
+            ..Default::default()
+        };
+        let report = smooth(&mut grid, &projector, &none).unwrap();
+        assert_eq!(grid, r1);
+        assert_eq!(report.cov_r1, report.cov_r2);
+        for bad in [
+            SmoothOptions { strength: 0.0, ..Default::default() },
+            SmoothOptions { strength: 1.5, ..Default::default() },
+            SmoothOptions { strength: f64::NAN, ..Default::default() },
+            SmoothOptions { min_angle_deg: 70.0, ..Default::default() },
+            SmoothOptions { polish_angle_deg: -1.0, ..Default::default() },
+            SmoothOptions { interior_iterations: 1_000_000, ..Default::default() },
+        ] {
+            assert!(smooth(&mut grid, &projector, &bad).is_err(), "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn walker_matches_the_global_search() {
+        let mesh = plane();
+        let projector = SurfaceProjector::with_default_corners(&mesh).unwrap();
+        for (i, q) in [
+            Point::new(3.3, 2.1, 1.5),
+            Point::new(7.9, 0.1, -2.0),
+            Point::new(-1.0, 3.0, 0.0),
+            Point::new(4.0, 7.0, 0.8),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let global = projector.project(q);
+            let local = projector.project_near(q, (i * 37) as u32 % mesh.n_faces() as u32);
+            assert!((global.point - local.point).norm() < 1e-12, "{q}: {} vs {}", global.point, local.point);
+        }
+    }
+}
