@@ -322,6 +322,10 @@ typedef struct SgGridParams {
    */
   double strength;
   /**
+   * Weight of the Laplacian step in the interior smoothing, [0, 1].
+   */
+  double fairing;
+  /**
    * Smoothing quality guard, degrees.
    */
   double min_angle_deg;

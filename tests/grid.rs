@@ -187,6 +187,20 @@ fn angle_is_periodic_60_and_offset_periodic_one_cell() {
 }
 
 #[test]
+fn fairing_straightens_grid_lines_and_springs_equalise_lengths() {
+    let s = surface("case-study");
+    let with = |fairing: f64| {
+        let mut p = params(1900.0, 8.0, 100.0, 0.0);
+        p.smoothing.fairing = fairing;
+        s.grid(&p).unwrap().1
+    };
+    let (springs, faired) = (with(0.0), with(0.6));
+    assert!(faired.metrics.nodes.kink_mean_deg < springs.metrics.nodes.kink_mean_deg);
+    assert!(springs.metrics.members.cov < faired.metrics.members.cov);
+    assert!(faired.smooth.cov_r2 < faired.smooth.cov_r1);
+}
+
+#[test]
 fn deterministic() {
     let s = surface("courtyard");
     let p = params(1.5, 23.0, 0.4, 0.1);

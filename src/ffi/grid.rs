@@ -49,6 +49,8 @@ pub struct SgGridParams {
     pub interior_iterations: u32,
     /// Smoothing step, (0, 1].
     pub strength: f64,
+    /// Weight of the Laplacian step in the interior smoothing, [0, 1].
+    pub fairing: f64,
     /// Smoothing quality guard, degrees.
     pub min_angle_deg: f64,
     /// Quality polish threshold, degrees (0 = no polish).
@@ -78,6 +80,7 @@ pub extern "C" fn sg_grid_params_default() -> SgGridParams {
         boundary_iterations: s.boundary_iterations,
         interior_iterations: s.interior_iterations,
         strength: s.strength,
+        fairing: s.fairing,
         min_angle_deg: s.min_angle_deg,
         polish_angle_deg: s.polish_angle_deg,
         fixed_points: std::ptr::null(),
@@ -172,6 +175,7 @@ pub unsafe extern "C" fn sg_grid_new(
                 boundary_iterations: p.boundary_iterations,
                 interior_iterations: p.interior_iterations,
                 strength: p.strength,
+                fairing: p.fairing,
                 min_angle_deg: p.min_angle_deg,
                 polish_angle_deg: p.polish_angle_deg,
             },

@@ -10,7 +10,9 @@
 //! - stage 1 moves each boundary node along its boundary curve of M1 (the spring force's component
 //!   along the curve tangent), re-projected onto that curve; corners and fixed nodes are held;
 //! - stage 2 moves each interior node in the tangent plane of M1 (force minus its normal part),
-//!   re-projected onto M1.
+//!   re-projected onto M1; the step blends the spring step with an umbrella (Laplacian) step
+//!   towards the centroid of the neighbours by the weight `fairing`, which straightens grid lines
+//!   (lower kinks) at a small cost in length uniformity.
 //!
 //! A move is halved (up to three times) or rejected when an incident triangle would fold (its
 //! normal against M1's normal) or lose quality below `min_angle_deg`. A sweep that raises the
@@ -40,6 +42,9 @@ pub struct SmoothOptions {
     pub interior_iterations: u32,
     /// Step size as a fraction of the Newton step of the spring energy, in (0, 1].
     pub strength: f64,
+    /// Weight of the umbrella (Laplacian) step in stage 2, in [0, 1]: 0 = equal-length springs only
+    /// (lowest CoV), 1 = umbrella only (straightest grid lines).
+    pub fairing: f64,
     /// Quality guard, degrees: a move may not push a triangle's smallest angle below
     /// `min(min_angle_deg, its angle before the move)`.
     pub min_angle_deg: f64,
@@ -54,6 +59,7 @@ impl Default for SmoothOptions {
             boundary_iterations: 4,
             interior_iterations: 8,
             strength: 1.0,
+            fairing: 0.25,
             min_angle_deg: 20.0,
             polish_angle_deg: 30.0,
         }
@@ -70,6 +76,10 @@ impl SmoothOptions {
         crate::error::ensure_finite("smoothing.strength", self.strength)?;
         crate::error::ensure_finite("smoothing.min_angle_deg", self.min_angle_deg)?;
         crate::error::ensure_finite("smoothing.polish_angle_deg", self.polish_angle_deg)?;
+        crate::error::ensure_finite("smoothing.fairing", self.fairing)?;
+        if !(0.0..=1.0).contains(&self.fairing) {
+            return Err(Error::invalid("smoothing.fairing", format!("must be in [0, 1], got {}", self.fairing)));
+        }
         if !(self.strength > 0.0 && self.strength <= 1.0) {
             return Err(Error::invalid("smoothing.strength", format!("must be in (0, 1], got {}", self.strength)));
         }
@@ -310,9 +320,13 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
             let p = grid.positions[v];
             let normal = ctx.projector.normal(grid.faces[v]);
             let (force, _) = spring_force(&grid.positions, ctx.adj, v, mean, None);
-            let tangential = force - normal * force.dot(&normal);
             let k = ctx.adj.neighbours(v).len().max(1) as f64;
-            let step = tangential * (strength * 2.0 / k);
+            let centroid =
+                ctx.adj.neighbours(v).iter().fold(Vector::zeros(), |acc, &w| acc + grid.positions[w as usize].coords)
+                    / k;
+            let blended = force * (2.0 / k) * (1.0 - opts.fairing) + (centroid - p.coords) * opts.fairing;
+            let tangential = blended - normal * blended.dot(&normal);
+            let step = tangential * strength;
             let hint = grid.faces[v];
             ctx.try_move(grid, v, p + step, |q, _| ctx.projector.project_near(q, hint));
         }
@@ -664,6 +678,7 @@ mod tests {
             SmoothOptions { strength: f64::NAN, ..Default::default() },
             SmoothOptions { min_angle_deg: 70.0, ..Default::default() },
             SmoothOptions { polish_angle_deg: -1.0, ..Default::default() },
+            SmoothOptions { fairing: 1.5, ..Default::default() },
             SmoothOptions { interior_iterations: 1_000_000, ..Default::default() },
         ] {
             assert!(smooth(&mut grid, &projector, &bad).is_err(), "{bad:?}");

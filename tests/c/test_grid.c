@@ -203,6 +203,10 @@ static void test_grid_errors(void) {
     q.strength = 2.0;
     CHECK_STATUS(sg_grid_new(s, &q, &g), SG_ERR_INVALID_ARGUMENT);
     q = p;
+    q.fairing = -0.5;
+    CHECK_STATUS(sg_grid_new(s, &q, &g), SG_ERR_INVALID_ARGUMENT);
+    CHECK_MESSAGE_CONTAINS("fairing");
+    q = p;
     q.n_fixed_points = 1;
     CHECK_STATUS(sg_grid_new(s, &q, &g), SG_ERR_NULL_POINTER);
     const double fixed[] = {0.0, 0.0, 3.0};
