@@ -89,13 +89,20 @@ fn check(surface: &Surface, grid: &Grid, report: &GridReport) -> Result<(), Stri
 
 #[test]
 fn bars_hold_over_the_gene_range_on_every_roof() {
+    // The corners and the middle of the gene box (l = 0.95-1.05 grid_length, alpha 0-60,
+    // dx, dy in [-l, l]); a sparser sweep in debug builds.
+    let (angles, offsets): (&[f64], &[(f64, f64)]) = if cfg!(debug_assertions) {
+        (&[0.0, 30.0, 59.99], &[(-1.0, -1.0), (1.0, 0.37)])
+    } else {
+        (&[0.0, 12.5, 30.0, 47.0, 59.99], &[(-1.0, -1.0), (0.0, 0.0), (1.0, 0.37), (-0.5, 1.0), (1.0, 1.0)])
+    };
     for name in surfaces::NAMES {
         let s = surface(name);
         let l0 = surfaces::builtin_cached(name).unwrap().grid_length;
         for f in [0.95, 1.0, 1.05] {
             let l = l0 * f;
-            for angle in [0.0, 12.5, 30.0, 47.0, 59.99] {
-                for (dx, dy) in [(-l, -l), (0.0, 0.0), (l, 0.37 * l), (-0.5 * l, l)] {
+            for &angle in angles {
+                for &(dx, dy) in offsets.iter().map(|(a, b)| (a * l, b * l)).collect::<Vec<_>>().iter() {
                     let p = params(l, angle, dx, dy);
                     let (g, r) = s.grid(&p).unwrap_or_else(|e| panic!("{name} {p:?}: {e}"));
                     check(s, &g, &r).unwrap_or_else(|e| panic!("{name} l={l} alpha={angle} dx={dx} dy={dy}: {e}"));
