@@ -431,11 +431,14 @@ fn polish_node(
                 .collect()
         }
     };
+    // Four step sizes from l / 5 down to l / 40, at most four moves at each.
     let mut step = 0.2 * scale;
-    for _ in 0..5 {
+    for _ in 0..4 {
         let mut improved = true;
-        while improved {
+        let mut moves = 0;
+        while improved && moves < 4 {
             improved = false;
+            moves += 1;
             let centre = best.1;
             for d in &directions {
                 let q = centre + d * step;
