@@ -50,6 +50,9 @@ pub struct Args {
     /// Axonometric SVG picture.
     #[arg(long)]
     axo_svg: Option<PathBuf>,
+    /// The grid itself (positions, triangles, members, boundary, flags, parameters) as JSON.
+    #[arg(long)]
+    grid_json: Option<PathBuf>,
     /// Print the full report as JSON instead of the summary table.
     #[arg(long)]
     json: bool,
@@ -92,6 +95,9 @@ pub fn run(args: Args) -> CliResult {
     }
     if let Some(path) = &args.axo_svg {
         write::write_text(path, &svg::svg_string(&grid, svg::View::Axonometric, &title))?;
+    }
+    if let Some(path) = &args.grid_json {
+        write::write_text(path, &write::json_string(&grid))?;
     }
     if args.json {
         let text = serde_json::to_string_pretty(&report).map_err(|e| Error::invalid("report", e.to_string()))?;
