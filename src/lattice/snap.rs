@@ -15,8 +15,8 @@
 //!    order with a gap of at least 0.3 of their mean spacing (forward then backward sweep; a uniform
 //!    spacing if the span is too short), so no two boundary nodes meet and none overtakes another.
 //! 4. **Quality repair**: a triangle that touches the boundary and comes out inverted or with an
-//!    angle below [`REPAIR_ANGLE_DEG`] after snapping is dropped from B2 and the clean-up and snap
-//!    run again (at most [`MAX_REPAIR_ROUNDS`] times). Interior nodes never move in B3.
+//!    angle below 12 degrees after snapping is dropped from B2 and the clean-up and snap
+//!    run again (at most 8 times). Interior nodes never move in B3.
 
 use super::clip::KeptSet;
 use super::domain::{cross, sub, PlanarDomain, Uv};
