@@ -23,7 +23,8 @@
 //! do not mean good angles) and moves each, in its tangent plane or along its boundary curve, by a
 //! compass search that maximises the smallest angle of its triangles up to `polish_angle_deg`,
 //! equal lengths breaking ties (optimisation-based smoothing in the sense of Freitag and
-//! Ollivier-Gooch, 1997). Only strict improvements are taken.
+//! Ollivier-Gooch, 1997). Only strict improvements are taken, and only while the member-length CoV
+//! stays below R1's, so R2's CoV is below R1's whenever stages 1-2 lowered it.
 
 pub mod project;
 
@@ -345,6 +346,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
         };
         let polish_cos = opts.polish_angle_deg.to_radians().cos();
         let scale = length_stats(&grid.positions, &adj).0;
+        let mut sums = LengthSums::new(&grid.positions, &adj, report.cov_r1);
         for _pass in 0..3 {
             let mut candidates: Vec<usize> = Vec::new();
             for t in &grid.triangles {
@@ -362,7 +364,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
                 break;
             }
             for v in candidates {
-                if polish_node(grid, &adj, projector, v, tangents[v], scale, polish_cos) {
+                if polish_node(grid, &adj, projector, v, tangents[v], scale, polish_cos, &mut sums) {
                     report.polished += 1;
                 }
             }
@@ -390,6 +392,7 @@ fn polish_node(
     boundary: Option<(usize, usize, usize)>,
     scale: f64,
     target_cos: f64,
+    sums: &mut LengthSums,
 ) -> bool {
     // Score: the cosine of the smallest angle of the node's triangles, capped at the polish target
     // (angles beyond the target do not count), then the node's spring energy as a tie-break, so a
@@ -412,6 +415,7 @@ fn polish_node(
     };
     let better = |a: (f64, f64), b: (f64, f64)| a.0 < b.0 - 1e-12 || (a.0 <= b.0 + 1e-12 && a.1 < b.1 * (1.0 - 1e-9));
     let start = grid.positions[v];
+    let before = node_lengths(grid, adj, v);
     let mut best = (score(grid, grid.faces[v]), start, grid.faces[v]);
     let directions: Vec<Vector> = match boundary {
         Some((prev, next, _)) => {
@@ -448,7 +452,7 @@ fn polish_node(
                 };
                 grid.positions[v] = s.point;
                 let sc = score(grid, s.face);
-                if better(sc, best.0) {
+                if better(sc, best.0) && sums.cov_after(&before, &node_lengths(grid, adj, v)) < sums.cap {
                     best = (sc, s.point, s.face);
                     improved = true;
                 }
@@ -458,7 +462,53 @@ fn polish_node(
     }
     grid.positions[v] = best.1;
     grid.faces[v] = best.2;
+    sums.replace(&before, &node_lengths(grid, adj, v));
     best.1 != start
+}
+
+/// Lengths of the members at node `v`.
+fn node_lengths(grid: &MappedGrid, adj: &Adjacency, v: usize) -> Vec<f64> {
+    let p = grid.positions[v];
+    adj.neighbours(v).iter().map(|&w| (grid.positions[w as usize] - p).norm()).collect()
+}
+
+/// Running sums of member lengths, so the polish can keep the CoV below R1's (`cap`) while it
+/// moves single nodes.
+struct LengthSums {
+    n: f64,
+    sum: f64,
+    sum2: f64,
+    cap: f64,
+}
+
+impl LengthSums {
+    fn new(positions: &[Point], adj: &Adjacency, cap: f64) -> Self {
+        let mut s = LengthSums { n: 0.0, sum: 0.0, sum2: 0.0, cap };
+        for v in 0..positions.len() {
+            for &w in adj.neighbours(v) {
+                if (w as usize) > v {
+                    let l = (positions[w as usize] - positions[v]).norm();
+                    s.n += 1.0;
+                    s.sum += l;
+                    s.sum2 += l * l;
+                }
+            }
+        }
+        s
+    }
+
+    /// CoV after the members `old` become `new`.
+    fn cov_after(&self, old: &[f64], new: &[f64]) -> f64 {
+        let sum = self.sum - old.iter().sum::<f64>() + new.iter().sum::<f64>();
+        let sum2 = self.sum2 - old.iter().map(|l| l * l).sum::<f64>() + new.iter().map(|l| l * l).sum::<f64>();
+        let mean = sum / self.n;
+        (sum2 / self.n - mean * mean).max(0.0).sqrt() / mean
+    }
+
+    fn replace(&mut self, old: &[f64], new: &[f64]) {
+        self.sum += new.iter().sum::<f64>() - old.iter().sum::<f64>();
+        self.sum2 += new.iter().map(|l| l * l).sum::<f64>() - old.iter().map(|l| l * l).sum::<f64>();
+    }
 }
 
 /// Runs up to `iterations` sweeps, undoing (and halving the strength after) a sweep that raises
