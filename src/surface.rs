@@ -172,6 +172,16 @@ impl Surface {
             }
         }
         let smooth_report = smooth::smooth(&mut mapped, &self.projector, &params.smoothing)?;
+        if let Some(t) = smooth::first_folded(&mapped, &self.projector) {
+            let c = mapped.triangles[t].map(|v| mapped.positions[v as usize]);
+            let centre = (c[0].coords + c[1].coords + c[2].coords) / 3.0;
+            return Err(Error::GridTopology {
+                reason: format!(
+                    "grid triangle {t} near ({:.4}, {:.4}, {:.4}) is folded after smoothing (a reflex corner or hole the lattice cannot follow there); try another angle or offset, or a shorter grid length",
+                    centre.x, centre.y, centre.z
+                ),
+            });
+        }
         let boundary =
             mapped.loops.iter().map(|l| GridBoundary { nodes: l.nodes.clone(), corners: l.corners.clone() }).collect();
         let grid = Grid::new(mapped.positions, mapped.triangles, boundary, self.options.model_unit_m, params.clone());

@@ -323,3 +323,54 @@ fn writers_round_trip_counts() {
         assert!(svg.contains("member length deviation"));
     }
 }
+
+/// An L-shaped height-field roof (20 x 20 minus the 10 x 10 quadrant at the top right), with a
+/// reflex corner: beyond the built-in roofs, the grid stage never returns a folded grid.
+#[test]
+fn reflex_corner_roof_is_never_folded() {
+    let n = 40u32;
+    let mut positions = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, y) = (i as f64 * 0.5, j as f64 * 0.5);
+            positions.push(shellgrid::mesh::Point::new(x, y, 0.002 * (x - 10.0) * (y - 10.0) + 0.05 * x));
+        }
+    }
+    let id = |i: u32, j: u32| j * (n + 1) + i;
+    let mut triangles = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            if i >= n / 2 && j >= n / 2 {
+                continue;
+            }
+            triangles.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+            triangles.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+        }
+    }
+    let mut mesh = shellgrid::TriMesh::new(positions, triangles);
+    mesh.compact();
+    let s = Surface::plan_projection(mesh, &SurfaceOptions::default()).unwrap();
+    let mut rng = SplitMix(0xC0FFEE);
+    let mut refused = 0;
+    for _ in 0..60 {
+        let l = 1.5 * (0.9 + 0.2 * rng.unit());
+        let p = params(l, 60.0 * rng.unit(), l * (2.0 * rng.unit() - 1.0), l * (2.0 * rng.unit() - 1.0));
+        match s.grid(&p) {
+            Ok((g, r)) => {
+                assert!(r.metrics.nodes.irregular_interior.is_empty());
+                let proj = s.projector();
+                for tri in &g.triangles {
+                    let [a, b, c] = tri.map(|i| g.positions[i as usize]);
+                    let centroid = shellgrid::mesh::Point::from((a.coords + b.coords + c.coords) / 3.0);
+                    assert!((b - a).cross(&(c - a)).dot(&proj.normal(proj.project(&centroid).face)) > 0.0);
+                }
+            }
+            Err(Error::GridTopology { reason }) => {
+                assert!(reason.contains("folded"), "{reason}");
+                refused += 1;
+            }
+            Err(e) => panic!("{p:?}: {e}"),
+        }
+    }
+    assert!(refused <= 3, "{refused} of 60 refused");
+}

@@ -129,7 +129,7 @@ mod tests {
         mesh
     }
 
-    fn check_grid(domain: &PlanarDomain, grid: &PlanarGrid, params: &LatticeParams) {
+    fn check_grid(domain: &PlanarDomain, grid: &PlanarGrid, params: &LatticeParams, min_angle: f64) {
         let frame = LatticeFrame::new(params, domain).unwrap();
         let flags = grid.node_flags();
         for (v, &[a, b]) in grid.lattice.iter().enumerate() {
@@ -143,7 +143,7 @@ mod tests {
         for t in &grid.triangles {
             let [a, b, c] = t.map(|v| grid.uv[v as usize]);
             assert!(domain::cross(domain::sub(b, a), domain::sub(c, a)) > 0.0, "counter-clockwise");
-            assert!(min_angle_deg([a, b, c]) > 10.0);
+            assert!(min_angle_deg([a, b, c]) > min_angle, "{} <= {min_angle}", min_angle_deg([a, b, c]));
         }
         // every outline corner is a node
         for (k, l) in domain.loops.iter().enumerate() {
@@ -164,7 +164,7 @@ mod tests {
             let (grid, report) = build(&domain, &params).unwrap();
             assert_eq!(grid.loops.len(), 1);
             assert_eq!(report.snap.corners_pinned, 4);
-            check_grid(&domain, &grid, &params);
+            check_grid(&domain, &grid, &params, 10.0);
             let area: f64 = grid
                 .triangles
                 .iter()
@@ -186,7 +186,34 @@ mod tests {
         assert_eq!(grid.loops.len(), 2);
         assert_eq!(report.snap.uncovered_loops, 0);
         assert_eq!(report.snap.corners_pinned, 8);
-        check_grid(&domain, &grid, &params);
+        check_grid(&domain, &grid, &params, 10.0);
+    }
+
+    #[test]
+    fn reflex_corner_of_an_l_shape_snaps_cleanly() {
+        // 12 x 8 minus the 6 x 4 block at the top right: five convex corners and one reflex corner.
+        let domain = PlanarDomain::plan_projection(&squares(12, 8, Some((6, 12, 4, 8))), 30.0).unwrap();
+        assert_eq!(domain.corners[0].iter().filter(|c| **c).count(), 6);
+        // Reflex corners are the weak spot of B3: a few configurations keep an inverted triangle
+        // there for the smoothing to unfold (R2 is checked for folds by `Surface::grid`).
+        let mut with_inverted = 0;
+        for k in 0..24 {
+            let params = LatticeParams {
+                length: 0.9,
+                angle_deg: 2.5 * k as f64,
+                dx: 0.13 * k as f64,
+                dy: -0.07 * k as f64,
+                ..Default::default()
+            };
+            let (grid, report) = build(&domain, &params).unwrap();
+            assert_eq!(report.snap.corners_pinned, 6);
+            if report.snap.inverted == 0 {
+                check_grid(&domain, &grid, &params, 0.0);
+            } else {
+                with_inverted += 1;
+            }
+        }
+        assert!(with_inverted <= 4, "{with_inverted} of 24 with an inverted B3 triangle");
     }
 
     #[test]

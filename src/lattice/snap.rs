@@ -12,11 +12,13 @@
 //!    nearer one with three (30 degrees each).
 //! 3. Every other boundary node moves to its closest point on the loop (the smallest move), then
 //!    the arc-length parameters between two consecutive pins are made strictly increasing in loop
-//!    order with a gap of at least 0.3 of their mean spacing (forward then backward sweep; a uniform
+//!    order with a gap of at least 0.65 of their mean spacing (forward then backward sweep; a uniform
 //!    spacing if the span is too short), so no two boundary nodes meet and none overtakes another.
 //! 4. **Quality repair**: a triangle that touches the boundary and comes out inverted or with an
 //!    angle below 12 degrees after snapping is dropped from B2 and the clean-up and snap
-//!    run again (at most 8 times). Interior nodes never move in B3.
+//!    run again (at most 8 times). Interior nodes never move in B3. A triangle still inverted after
+//!    that (seen only at reflex corners and tight holes) is counted in the report; the smoothing
+//!    unfolds it, and `Surface::grid` refuses a grid that is still folded after smoothing.
 
 use super::clip::KeptSet;
 use super::domain::{cross, sub, PlanarDomain, Uv};
@@ -71,6 +73,8 @@ pub struct SnapCounts {
     pub uncovered_loops: usize,
     /// Smallest triangle angle after snapping, degrees.
     pub min_angle_deg: f64,
+    /// Triangles still inverted after the repair (left for the smoothing to unfold).
+    pub inverted: usize,
 }
 
 /// Builds the grid from the kept set and snaps its boundary. Returns the grid and the triangles
@@ -145,6 +149,7 @@ pub(crate) fn snap(
         let angle = min_angle_deg(p);
         let inverted = cross(sub(p[1], p[0]), sub(p[2], p[0])) <= 0.0;
         counts.min_angle_deg = counts.min_angle_deg.min(if inverted { 0.0 } else { angle });
+        counts.inverted += usize::from(inverted);
         if (inverted || angle < REPAIR_ANGLE_DEG) && t.iter().any(|&v| on_boundary[v as usize]) {
             bad.push(kept[f]);
         }
@@ -250,13 +255,13 @@ fn snap_loop(
     Ok(GridLoop { nodes: nodes.to_vec(), corners: pinned, domain_loop: k, params })
 }
 
-/// Makes `t` strictly increasing inside `(0, span)` with gaps of at least 0.3 of the mean spacing.
+/// Makes `t` strictly increasing inside `(0, span)` with gaps of at least 0.65 of the mean spacing.
 fn spread_monotone(t: &mut [f64], span: f64) {
     let n = t.len();
     if n == 0 {
         return;
     }
-    let gap = 0.3 * span / (n + 1) as f64;
+    let gap = 0.65 * span / (n + 1) as f64;
     let mut prev = 0.0;
     for x in t.iter_mut() {
         *x = x.max(prev + gap);

@@ -376,6 +376,15 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
     Ok(report)
 }
 
+/// The first triangle whose normal points against M1's normals at its nodes (a fold), if any.
+pub fn first_folded(grid: &MappedGrid, projector: &SurfaceProjector) -> Option<usize> {
+    grid.triangles.iter().position(|t| {
+        let [a, b, c] = t.map(|i| grid.positions[i as usize]);
+        let surface: Vector = t.iter().map(|&i| projector.normal(grid.faces[i as usize])).sum();
+        (b - a).cross(&(c - a)).dot(&surface) <= 0.0
+    })
+}
+
 /// Smallest triangle angle of the grid, degrees.
 fn min_angle_of(grid: &MappedGrid) -> f64 {
     let worst = grid.triangles.iter().map(|t| max_cos(&grid.positions, *t)).fold(-1.0f64, f64::max);
