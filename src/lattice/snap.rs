@@ -12,7 +12,7 @@
 //!    nearer one with three (30 degrees each).
 //! 3. Every other boundary node moves to its closest point on the loop (the smallest move), then
 //!    the arc-length parameters between two consecutive pins are made strictly increasing in loop
-//!    order with a gap of at least 0.5 of their mean spacing (forward then backward sweep; a uniform
+//!    order with a gap of at least 0.3 of their mean spacing (forward then backward sweep; a uniform
 //!    spacing if the span is too short), so no two boundary nodes meet and none overtakes another.
 //! 4. **Quality repair**: a triangle that touches the boundary and comes out inverted or with an
 //!    angle below 12 degrees after snapping is dropped from B2 and the clean-up and snap
@@ -255,13 +255,13 @@ fn snap_loop(
     Ok(GridLoop { nodes: nodes.to_vec(), corners: pinned, domain_loop: k, params })
 }
 
-/// Makes `t` strictly increasing inside `(0, span)` with gaps of at least 0.5 of the mean spacing.
+/// Makes `t` strictly increasing inside `(0, span)` with gaps of at least 0.3 of the mean spacing.
 fn spread_monotone(t: &mut [f64], span: f64) {
     let n = t.len();
     if n == 0 {
         return;
     }
-    let gap = 0.5 * span / (n + 1) as f64;
+    let gap = 0.3 * span / (n + 1) as f64;
     let mut prev = 0.0;
     for x in t.iter_mut() {
         *x = x.max(prev + gap);
