@@ -32,6 +32,8 @@ pub use flatten::{flatten, FlattenMode, FlattenOptions, FlattenReport, Flattenin
 pub use mesh::{MeshInfo, Topology, TriMesh};
 // [stage re-exports]
 pub use remesh::{remesh, RemeshOptions, RemeshReport};
+pub use grid::{Grid, GridParams};
+pub use surface::{GridReport, Surface, SurfaceOptions};
 
 /// Crate version (from Cargo.toml).
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

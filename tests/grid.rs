@@ -89,13 +89,20 @@ fn check(surface: &Surface, grid: &Grid, report: &GridReport) -> Result<(), Stri
 
 #[test]
 fn bars_hold_over_the_gene_range_on_every_roof() {
+    // The corners and the middle of the gene box (l = 0.95-1.05 grid_length, alpha 0-60,
+    // dx, dy in [-l, l]); a sparser sweep in debug builds.
+    let (angles, offsets): (&[f64], &[(f64, f64)]) = if cfg!(debug_assertions) {
+        (&[0.0, 30.0, 59.99], &[(-1.0, -1.0), (1.0, 0.37)])
+    } else {
+        (&[0.0, 12.5, 30.0, 47.0, 59.99], &[(-1.0, -1.0), (0.0, 0.0), (1.0, 0.37), (-0.5, 1.0), (1.0, 1.0)])
+    };
     for name in surfaces::NAMES {
         let s = surface(name);
         let l0 = surfaces::builtin_cached(name).unwrap().grid_length;
         for f in [0.95, 1.0, 1.05] {
             let l = l0 * f;
-            for angle in [0.0, 12.5, 30.0, 47.0, 59.99] {
-                for (dx, dy) in [(-l, -l), (0.0, 0.0), (l, 0.37 * l), (-0.5 * l, l)] {
+            for &angle in angles {
+                for &(dx, dy) in offsets.iter().map(|(a, b)| (a * l, b * l)).collect::<Vec<_>>().iter() {
                     let p = params(l, angle, dx, dy);
                     let (g, r) = s.grid(&p).unwrap_or_else(|e| panic!("{name} {p:?}: {e}"));
                     check(s, &g, &r).unwrap_or_else(|e| panic!("{name} l={l} alpha={angle} dx={dx} dy={dy}: {e}"));
@@ -123,10 +130,12 @@ fn property_random_genes_never_fail_or_break_an_invariant() {
     // 1,000 parameter sets per roof in release builds (`cargo test --release --test grid`), fewer
     // in debug builds.
     let n = if cfg!(debug_assertions) { 25 } else { 1000 };
+    // SHELLGRID_PROPERTY_SEED explores other seeds; the default one is the recorded run.
+    let seed: u64 = std::env::var("SHELLGRID_PROPERTY_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(0x5EED_0000);
     for (k, name) in surfaces::NAMES.iter().enumerate() {
         let s = surface(name);
         let l0 = surfaces::builtin_cached(name).unwrap().grid_length;
-        let mut rng = SplitMix(0x5EED_0000 + k as u64);
+        let mut rng = SplitMix(seed + k as u64);
         for i in 0..n {
             let l = l0 * (0.95 + 0.1 * rng.unit());
             let p = params(l, 60.0 * rng.unit(), l * (2.0 * rng.unit() - 1.0), l * (2.0 * rng.unit() - 1.0));
@@ -182,6 +191,20 @@ fn angle_is_periodic_60_and_offset_periodic_one_cell() {
     // A different offset gives a different grid.
     let (g, _) = s.grid(&params(l, 17.0, 0.7, -0.2)).unwrap();
     assert_ne!(g.positions, g0.positions);
+}
+
+#[test]
+fn fairing_straightens_grid_lines_and_springs_equalise_lengths() {
+    let s = surface("case-study");
+    let with = |fairing: f64| {
+        let mut p = params(1900.0, 8.0, 100.0, 0.0);
+        p.smoothing.fairing = fairing;
+        s.grid(&p).unwrap().1
+    };
+    let (springs, faired) = (with(0.0), with(0.6));
+    assert!(faired.metrics.nodes.kink_mean_deg < springs.metrics.nodes.kink_mean_deg);
+    assert!(springs.metrics.members.cov < faired.metrics.members.cov);
+    assert!(faired.smooth.cov_r2 < faired.smooth.cov_r1);
 }
 
 #[test]
@@ -299,4 +322,55 @@ fn writers_round_trip_counts() {
         assert_eq!(svg.matches("<line ").count(), g.members.len());
         assert!(svg.contains("member length deviation"));
     }
+}
+
+/// An L-shaped height-field roof (20 x 20 minus the 10 x 10 quadrant at the top right), with a
+/// reflex corner: beyond the built-in roofs, the grid stage never returns a folded grid.
+#[test]
+fn reflex_corner_roof_is_never_folded() {
+    let n = 40u32;
+    let mut positions = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, y) = (i as f64 * 0.5, j as f64 * 0.5);
+            positions.push(shellgrid::mesh::Point::new(x, y, 0.002 * (x - 10.0) * (y - 10.0) + 0.05 * x));
+        }
+    }
+    let id = |i: u32, j: u32| j * (n + 1) + i;
+    let mut triangles = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            if i >= n / 2 && j >= n / 2 {
+                continue;
+            }
+            triangles.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+            triangles.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+        }
+    }
+    let mut mesh = shellgrid::TriMesh::new(positions, triangles);
+    mesh.compact();
+    let s = Surface::plan_projection(mesh, &SurfaceOptions::default()).unwrap();
+    let mut rng = SplitMix(0xC0FFEE);
+    let mut refused = 0;
+    for _ in 0..60 {
+        let l = 1.5 * (0.9 + 0.2 * rng.unit());
+        let p = params(l, 60.0 * rng.unit(), l * (2.0 * rng.unit() - 1.0), l * (2.0 * rng.unit() - 1.0));
+        match s.grid(&p) {
+            Ok((g, r)) => {
+                assert!(r.metrics.nodes.irregular_interior.is_empty());
+                let proj = s.projector();
+                for tri in &g.triangles {
+                    let [a, b, c] = tri.map(|i| g.positions[i as usize]);
+                    let centroid = shellgrid::mesh::Point::from((a.coords + b.coords + c.coords) / 3.0);
+                    assert!((b - a).cross(&(c - a)).dot(&proj.normal(proj.project(&centroid).face)) > 0.0);
+                }
+            }
+            Err(Error::GridTopology { reason }) => {
+                assert!(reason.contains("folded"), "{reason}");
+                refused += 1;
+            }
+            Err(e) => panic!("{p:?}: {e}"),
+        }
+    }
+    assert!(refused <= 3, "{refused} of 60 refused");
 }

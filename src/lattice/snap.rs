@@ -15,8 +15,10 @@
 //!    order with a gap of at least 0.3 of their mean spacing (forward then backward sweep; a uniform
 //!    spacing if the span is too short), so no two boundary nodes meet and none overtakes another.
 //! 4. **Quality repair**: a triangle that touches the boundary and comes out inverted or with an
-//!    angle below [`REPAIR_ANGLE_DEG`] after snapping is dropped from B2 and the clean-up and snap
-//!    run again (at most [`MAX_REPAIR_ROUNDS`] times). Interior nodes never move in B3.
+//!    angle below 12 degrees after snapping is dropped from B2 and the clean-up and snap
+//!    run again (at most 8 times). Interior nodes never move in B3. A triangle still inverted after
+//!    that (seen only at reflex corners and tight holes) is counted in the report; the smoothing
+//!    unfolds it, and `Surface::grid` refuses a grid that is still folded after smoothing.
 
 use super::clip::KeptSet;
 use super::domain::{cross, sub, PlanarDomain, Uv};
@@ -71,6 +73,8 @@ pub struct SnapCounts {
     pub uncovered_loops: usize,
     /// Smallest triangle angle after snapping, degrees.
     pub min_angle_deg: f64,
+    /// Triangles still inverted after the repair (left for the smoothing to unfold).
+    pub inverted: usize,
 }
 
 /// Builds the grid from the kept set and snaps its boundary. Returns the grid and the triangles
@@ -145,6 +149,7 @@ pub(crate) fn snap(
         let angle = min_angle_deg(p);
         let inverted = cross(sub(p[1], p[0]), sub(p[2], p[0])) <= 0.0;
         counts.min_angle_deg = counts.min_angle_deg.min(if inverted { 0.0 } else { angle });
+        counts.inverted += usize::from(inverted);
         if (inverted || angle < REPAIR_ANGLE_DEG) && t.iter().any(|&v| on_boundary[v as usize]) {
             bad.push(kept[f]);
         }

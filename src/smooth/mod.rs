@@ -10,7 +10,9 @@
 //! - stage 1 moves each boundary node along its boundary curve of M1 (the spring force's component
 //!   along the curve tangent), re-projected onto that curve; corners and fixed nodes are held;
 //! - stage 2 moves each interior node in the tangent plane of M1 (force minus its normal part),
-//!   re-projected onto M1.
+//!   re-projected onto M1; the step blends the spring step with an umbrella (Laplacian) step
+//!   towards the centroid of the neighbours by the weight `fairing`, which straightens grid lines
+//!   (lower kinks) at a small cost in length uniformity.
 //!
 //! A move is halved (up to three times) or rejected when an incident triangle would fold (its
 //! normal against M1's normal) or lose quality below `min_angle_deg`. A sweep that raises the
@@ -19,9 +21,12 @@
 //! Stage 3 (a quality polish, not in the paper) visits the free nodes of triangles whose smallest
 //! angle is below `polish_angle_deg` (typically the fans at outline corners, where equal lengths
 //! do not mean good angles) and moves each, in its tangent plane or along its boundary curve, by a
-//! compass search that maximises the smallest angle of its triangles (optimisation-based smoothing
-//! in the sense of Freitag and Ollivier-Gooch, 1997). Only strict improvements are taken.
+//! compass search that maximises the smallest angle of its triangles up to `polish_angle_deg`,
+//! equal lengths breaking ties (optimisation-based smoothing in the sense of Freitag and
+//! Ollivier-Gooch, 1997). Only strict improvements are taken, and only while the member-length CoV
+//! stays below R1's, so R2's CoV is below R1's whenever stages 1-2 lowered it.
 
+mod polish;
 pub mod project;
 
 pub use project::{FaceWalker, SurfacePoint, SurfaceProjector};
@@ -39,6 +44,9 @@ pub struct SmoothOptions {
     pub interior_iterations: u32,
     /// Step size as a fraction of the Newton step of the spring energy, in (0, 1].
     pub strength: f64,
+    /// Weight of the umbrella (Laplacian) step in stage 2, in [0, 1]: 0 = equal-length springs only
+    /// (lowest CoV), 1 = umbrella only (straightest grid lines).
+    pub fairing: f64,
     /// Quality guard, degrees: a move may not push a triangle's smallest angle below
     /// `min(min_angle_deg, its angle before the move)`.
     pub min_angle_deg: f64,
@@ -53,6 +61,7 @@ impl Default for SmoothOptions {
             boundary_iterations: 4,
             interior_iterations: 8,
             strength: 1.0,
+            fairing: 0.25,
             min_angle_deg: 20.0,
             polish_angle_deg: 30.0,
         }
@@ -69,6 +78,10 @@ impl SmoothOptions {
         crate::error::ensure_finite("smoothing.strength", self.strength)?;
         crate::error::ensure_finite("smoothing.min_angle_deg", self.min_angle_deg)?;
         crate::error::ensure_finite("smoothing.polish_angle_deg", self.polish_angle_deg)?;
+        crate::error::ensure_finite("smoothing.fairing", self.fairing)?;
+        if !(0.0..=1.0).contains(&self.fairing) {
+            return Err(Error::invalid("smoothing.fairing", format!("must be in [0, 1], got {}", self.fairing)));
+        }
         if !(self.strength > 0.0 && self.strength <= 1.0) {
             return Err(Error::invalid("smoothing.strength", format!("must be in (0, 1], got {}", self.strength)));
         }
@@ -93,7 +106,9 @@ pub struct SmoothReport {
     pub cov_r1: f64,
     /// After stage 1.
     pub cov_boundary: f64,
-    /// After stage 2 (R2).
+    /// After stage 2.
+    pub cov_interior: f64,
+    /// After stage 3: R2.
     pub cov_r2: f64,
     /// Sweeps kept in stage 1.
     pub boundary_sweeps: u32,
@@ -301,20 +316,25 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
     };
     let interior: Vec<usize> = (0..n).filter(|&v| !on_boundary[v]).collect();
     let mut ctx = Sweep { adj: &adj, projector, guard_cos, report: &mut report, tri_cos: Vec::new() };
-    let (sweeps, _) = relax(grid, &mut ctx, opts, opts.interior_iterations, cov, |grid, ctx, strength| {
+    let (sweeps, cov) = relax(grid, &mut ctx, opts, opts.interior_iterations, cov, |grid, ctx, strength| {
         let mean = length_stats(&grid.positions, ctx.adj).0;
         for &v in &interior {
             let p = grid.positions[v];
             let normal = ctx.projector.normal(grid.faces[v]);
             let (force, _) = spring_force(&grid.positions, ctx.adj, v, mean, None);
-            let tangential = force - normal * force.dot(&normal);
             let k = ctx.adj.neighbours(v).len().max(1) as f64;
-            let step = tangential * (strength * 2.0 / k);
+            let centroid =
+                ctx.adj.neighbours(v).iter().fold(Vector::zeros(), |acc, &w| acc + grid.positions[w as usize].coords)
+                    / k;
+            let blended = force * (2.0 / k) * (1.0 - opts.fairing) + (centroid - p.coords) * opts.fairing;
+            let tangential = blended - normal * blended.dot(&normal);
+            let step = tangential * strength;
             let hint = grid.faces[v];
             ctx.try_move(grid, v, p + step, |q, _| ctx.projector.project_near(q, hint));
         }
     });
     report.interior_sweeps = sweeps;
+    report.cov_interior = cov;
     report.min_angle_before_polish_deg = min_angle_of(grid);
     // Stage 3: quality polish.
     if opts.polish_angle_deg > 0.0 {
@@ -327,6 +347,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
         };
         let polish_cos = opts.polish_angle_deg.to_radians().cos();
         let scale = length_stats(&grid.positions, &adj).0;
+        let mut sums = polish::LengthSums::new(&grid.positions, &adj, report.cov_r1);
         for _pass in 0..3 {
             let mut candidates: Vec<usize> = Vec::new();
             for t in &grid.triangles {
@@ -344,7 +365,7 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
                 break;
             }
             for v in candidates {
-                if polish_node(grid, &adj, projector, v, tangents[v], scale) {
+                if polish::polish_node(grid, &adj, projector, v, tangents[v], scale, polish_cos, &mut sums) {
                     report.polished += 1;
                 }
             }
@@ -355,81 +376,19 @@ pub fn smooth(grid: &mut MappedGrid, projector: &SurfaceProjector, opts: &Smooth
     Ok(report)
 }
 
+/// The first triangle whose normal points against M1's normals at its nodes (a fold), if any.
+pub fn first_folded(grid: &MappedGrid, projector: &SurfaceProjector) -> Option<usize> {
+    grid.triangles.iter().position(|t| {
+        let [a, b, c] = t.map(|i| grid.positions[i as usize]);
+        let surface: Vector = t.iter().map(|&i| projector.normal(grid.faces[i as usize])).sum();
+        (b - a).cross(&(c - a)).dot(&surface) <= 0.0
+    })
+}
+
 /// Smallest triangle angle of the grid, degrees.
 fn min_angle_of(grid: &MappedGrid) -> f64 {
     let worst = grid.triangles.iter().map(|t| max_cos(&grid.positions, *t)).fold(-1.0f64, f64::max);
     worst.clamp(-1.0, 1.0).acos().to_degrees()
-}
-
-/// Compass search on node `v` maximising the smallest angle of its triangles (see stage 3). Returns
-/// true when the node moved.
-fn polish_node(
-    grid: &mut MappedGrid,
-    adj: &Adjacency,
-    projector: &SurfaceProjector,
-    v: usize,
-    boundary: Option<(usize, usize, usize)>,
-    scale: f64,
-) -> bool {
-    let score = |grid: &MappedGrid, face: u32| -> f64 {
-        let mut worst = -1.0f64;
-        for &t in adj.triangles(v) {
-            let tri = grid.triangles[t as usize];
-            let [a, b, c] = tri.map(|i| grid.positions[i as usize]);
-            let normal = (b - a).cross(&(c - a));
-            let surface = projector.normal(grid.faces[tri[0] as usize]) + projector.normal(face);
-            if normal.dot(&surface) <= 0.0 {
-                return f64::INFINITY;
-            }
-            worst = worst.max(max_cos(&grid.positions, tri));
-        }
-        worst
-    };
-    let start = grid.positions[v];
-    let mut best = (score(grid, grid.faces[v]), start, grid.faces[v]);
-    let directions: Vec<Vector> = match boundary {
-        Some((prev, next, _)) => {
-            let t = (grid.positions[next] - grid.positions[prev]).normalize();
-            vec![t, -t]
-        }
-        None => {
-            let n = projector.normal(grid.faces[v]);
-            let seed = if n.x.abs() < 0.9 { Vector::x() } else { Vector::y() };
-            let t1 = n.cross(&seed).normalize();
-            let t2 = n.cross(&t1);
-            (0..8)
-                .map(|k| {
-                    let a = k as f64 * std::f64::consts::FRAC_PI_4;
-                    t1 * a.cos() + t2 * a.sin()
-                })
-                .collect()
-        }
-    };
-    let mut step = 0.2 * scale;
-    for _ in 0..5 {
-        let mut improved = true;
-        while improved {
-            improved = false;
-            let centre = best.1;
-            for d in &directions {
-                let q = centre + d * step;
-                let s = match boundary {
-                    Some((_, _, k)) => projector.project_onto_boundary(&q, k, best.2),
-                    None => projector.project_near(&q, best.2),
-                };
-                grid.positions[v] = s.point;
-                let sc = score(grid, s.face);
-                if sc < best.0 - 1e-12 {
-                    best = (sc, s.point, s.face);
-                    improved = true;
-                }
-            }
-        }
-        step *= 0.5;
-    }
-    grid.positions[v] = best.1;
-    grid.faces[v] = best.2;
-    best.1 != start
 }
 
 /// Runs up to `iterations` sweeps, undoing (and halving the strength after) a sweep that raises
@@ -553,4 +512,128 @@ pub(crate) fn max_cos(positions: &[Point], t: [u32; 3]) -> f64 {
         best = best.max(if d > 0.0 { u.dot(&w) / d } else { 1.0 });
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lattice::{self, LatticeParams, PlanarDomain};
+    use crate::mesh::TriMesh;
+
+    /// A tilted plane z = 0.2 x over the 8 x 6 rectangle, as a fine mesh of squares.
+    fn plane() -> TriMesh {
+        let (n, m) = (16u32, 12u32);
+        let mut positions = Vec::new();
+        for j in 0..=m {
+            for i in 0..=n {
+                let (x, y) = (i as f64 * 0.5, j as f64 * 0.5);
+                positions.push(Point::new(x, y, 0.2 * x));
+            }
+        }
+        let id = |i: u32, j: u32| j * (n + 1) + i;
+        let mut triangles = Vec::new();
+        for j in 0..m {
+            for i in 0..n {
+                triangles.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                triangles.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        TriMesh::new(positions, triangles)
+    }
+
+    fn mapped(mesh: &TriMesh, projector: &SurfaceProjector, angle: f64) -> MappedGrid {
+        let domain = PlanarDomain::plan_projection(mesh, 30.0).unwrap();
+        let (planar, _) =
+            lattice::build(&domain, &LatticeParams { length: 0.9, angle_deg: angle, dx: 0.1, ..Default::default() })
+                .unwrap();
+        map_back(&planar, |p| Some(Point::new(p[0], p[1], 0.2 * p[0])), &[0], projector).unwrap()
+    }
+
+    #[test]
+    fn staged_smoothing_lowers_cov_and_keeps_nodes_on_the_plane() {
+        let mesh = plane();
+        let projector = SurfaceProjector::with_default_corners(&mesh).unwrap();
+        for angle in [0.0, 20.0, 41.0] {
+            let mut grid = mapped(&mesh, &projector, angle);
+            let r1 = grid.clone();
+            let report = smooth(&mut grid, &projector, &SmoothOptions::default()).unwrap();
+            assert!(report.cov_r2 < report.cov_r1 && report.cov_interior <= report.cov_boundary, "{report:?}");
+            assert!(report.cov_boundary <= report.cov_r1);
+            assert!(
+                (report.cov_r1 - length_stats(&r1.positions, &Adjacency::new(r1.positions.len(), &r1.triangles)).1)
+                    .abs()
+                    < 1e-15
+            );
+            for p in &grid.positions {
+                assert!((p.z - 0.2 * p.x).abs() < 1e-12, "node off the plane: {p}");
+            }
+            // held corners did not move; boundary nodes stayed on the rectangle's outline
+            for (v, p) in grid.positions.iter().enumerate() {
+                if grid.held[v] {
+                    assert_eq!(*p, r1.positions[v]);
+                }
+            }
+            for l in &grid.loops {
+                for &v in &l.nodes {
+                    let p = grid.positions[v as usize];
+                    let d = p.x.min(8.0 - p.x).min(p.y).min(6.0 - p.y);
+                    assert!(d.abs() < 1e-12, "boundary node off the outline: {p}");
+                }
+            }
+            // no fold: every triangle keeps the plane's normal side
+            let normal = Vector::new(-0.2, 0.0, 1.0);
+            for t in &grid.triangles {
+                let [a, b, c] = t.map(|i| grid.positions[i as usize]);
+                assert!((b - a).cross(&(c - a)).dot(&normal) > 0.0);
+            }
+            assert!(report.min_angle_deg >= 20.0f64.min(report.min_angle_before_polish_deg));
+        }
+    }
+
+    #[test]
+    fn zero_iterations_leave_r1_and_bad_options_are_refused() {
+        let mesh = plane();
+        let projector = SurfaceProjector::with_default_corners(&mesh).unwrap();
+        let mut grid = mapped(&mesh, &projector, 10.0);
+        let r1 = grid.clone();
+        let none = SmoothOptions {
+            boundary_iterations: 0,
+            interior_iterations: 0,
+            polish_angle_deg: 0.0,
+            ..Default::default()
+        };
+        let report = smooth(&mut grid, &projector, &none).unwrap();
+        assert_eq!(grid, r1);
+        assert_eq!(report.cov_r1, report.cov_r2);
+        for bad in [
+            SmoothOptions { strength: 0.0, ..Default::default() },
+            SmoothOptions { strength: 1.5, ..Default::default() },
+            SmoothOptions { strength: f64::NAN, ..Default::default() },
+            SmoothOptions { min_angle_deg: 70.0, ..Default::default() },
+            SmoothOptions { polish_angle_deg: -1.0, ..Default::default() },
+            SmoothOptions { fairing: 1.5, ..Default::default() },
+            SmoothOptions { interior_iterations: 1_000_000, ..Default::default() },
+        ] {
+            assert!(smooth(&mut grid, &projector, &bad).is_err(), "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn walker_matches_the_global_search() {
+        let mesh = plane();
+        let projector = SurfaceProjector::with_default_corners(&mesh).unwrap();
+        for (i, q) in [
+            Point::new(3.3, 2.1, 1.5),
+            Point::new(7.9, 0.1, -2.0),
+            Point::new(-1.0, 3.0, 0.0),
+            Point::new(4.0, 7.0, 0.8),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let global = projector.project(q);
+            let local = projector.project_near(q, (i * 37) as u32 % mesh.n_faces() as u32);
+            assert!((global.point - local.point).norm() < 1e-12, "{q}: {} vs {}", global.point, local.point);
+        }
+    }
 }
