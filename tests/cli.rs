@@ -182,21 +182,31 @@ fn quads_are_reported_as_fan_triangulated() {
 }
 
 #[test]
-fn demo_writes_the_case_study_roof_and_its_report() {
+fn demo_runs_the_case_study_end_to_end() {
     let dir = scratch("demo");
     let out = dir.join("demo");
-    let o = shellgrid(&["demo", "-o", path(&out)]);
+    let budget = ["--population", "8", "--generations", "3"];
+    let o = shellgrid(&[&["demo", "-o", path(&out)][..], &budget].concat());
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stdout(&o).contains("[2/2] validate"), "{}", stdout(&o));
+    let text = stdout(&o);
+    for step in ["[1/6] roof", "[2/6] validate", "[3/6] prepare", "[4/6] grid", "[5/6] analyze", "[6/6] optimize"] {
+        assert!(text.contains(step), "{text}");
+    }
+    assert!(text.contains("0 irregular interior nodes"), "{text}");
+    assert!(text.contains("strain energy U = "), "{text}");
     let roof = &surfaces::builtin_cached("case-study").unwrap().mesh;
     assert_eq!(&io::read_obj(out.join("roof.obj")).unwrap().0, roof);
     let report: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("roof-validation.json")).unwrap()).unwrap();
     assert_eq!(report["ok"], true);
     assert_eq!(report["info"]["vertices"], roof.n_vertices());
+    let (grid, _) = io::read_obj(out.join("grid.obj")).unwrap();
+    grid.validate().unwrap();
+    for file in ["m2.obj", "mp.obj", "grid-plan.svg", "deformed.svg", "fe-model.json", "optimize/pareto.csv"] {
+        assert!(out.join(file).is_file(), "{file} written");
+    }
 
-    let summary = json(&shellgrid(&["demo", "--json", "-o", path(&out)]));
+    let summary = json(&shellgrid(&[&["demo", "--json", "-o", path(&out)][..], &budget].concat()));
     let steps: Vec<&str> = summary["steps"].as_array().unwrap().iter().map(|s| s["step"].as_str().unwrap()).collect();
-    assert_eq!(steps, ["roof", "validate"]);
-    assert_eq!(summary["files"].as_array().unwrap().len(), 2);
+    assert_eq!(steps, ["roof", "validate", "prepare", "grid", "analyze", "optimize"]);
 }
