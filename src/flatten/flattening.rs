@@ -126,12 +126,18 @@ impl Flattening {
     }
 
     /// The point of M2 at a location (barycentric interpolation of the face's 3D corners).
+    ///
+    /// # Panics
+    /// When `loc.face` is not a face of M2 (locations from [`Flattening::locate`] always are).
     pub fn surface_point(&self, loc: &Location) -> Point {
         let [a, b, c] = self.mesh.corners(loc.face as usize);
         Point::from(a.coords * loc.bary[0] + b.coords * loc.bary[1] + c.coords * loc.bary[2])
     }
 
     /// The uv of a point of M2 given by face and barycentric coordinates (the inverse map).
+    ///
+    /// # Panics
+    /// When `loc.face` is not a face of M2.
     pub fn uv_of_surface_point(&self, loc: &Location) -> [f64; 2] {
         let p = face_uv(&self.uv, self.mesh.triangles[loc.face as usize]);
         let b = loc.bary;
@@ -150,6 +156,9 @@ impl Flattening {
     }
 
     /// Signed uv area of face `f` (positive for every face of a valid flattening).
+    ///
+    /// # Panics
+    /// When `f` is not a face of M2.
     pub fn uv_face_area(&self, f: usize) -> f64 {
         0.5 * twice_signed_area(face_uv(&self.uv, self.mesh.triangles[f]))
     }
