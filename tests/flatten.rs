@@ -159,9 +159,15 @@ fn deep_cap_thin_strip_and_annulus() {
         let r = 8.0 + 0.6 * v;
         Point::new(r * t.cos(), r * t.sin(), 2.0 * t)
     });
+    // A ribbon one triangle wide (every vertex on the boundary: Tutte has no free vertex).
+    let ribbon = grid_mesh(200, 1, |u, v| {
+        let t = 3.0 * PI * u;
+        let r = 8.0 + 0.5 * v;
+        Point::new(r * t.cos(), r * t.sin(), 2.0 * t)
+    });
     // An annulus (a disk with a hole) on a saddle.
     let annulus = polar_mesh(10, 60, 3.0, 10.0, |r, t| 0.02 * r * r * (2.0 * t).cos());
-    for (name, m, holes) in [("cap", cap, 0), ("strip", strip, 0), ("annulus", annulus, 1)] {
+    for (name, m, holes) in [("cap", cap, 0), ("strip", strip, 0), ("ribbon", ribbon, 0), ("annulus", annulus, 1)] {
         let opts = FlattenOptions { max_rms_length_error: 1.0, ..Default::default() };
         let (f, r) = flatten(&m, &opts).unwrap();
         assert_eq!((r.flipped_triangles, r.boundary_overlaps), (0, 0), "{name}");
