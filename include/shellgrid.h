@@ -238,7 +238,7 @@ typedef struct SgFlattenReport {
    */
   uint64_t flipped_triangles;
   /**
-   * Intersecting boundary segment pairs (0 on success).
+   * Intersecting boundary segment pairs plus counter-clockwise hole loops (0 on success).
    */
   uint64_t boundary_overlaps;
   /**

@@ -68,7 +68,7 @@ pub struct SgFlattenReport {
     pub fallback_used: i32,
     /// Flipped faces (0 on success).
     pub flipped_triangles: u64,
-    /// Intersecting boundary segment pairs (0 on success).
+    /// Intersecting boundary segment pairs plus counter-clockwise hole loops (0 on success).
     pub boundary_overlaps: u64,
     /// ARAP iterations of the method that produced the result.
     pub iterations: u64,

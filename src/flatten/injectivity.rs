@@ -1,9 +1,10 @@
 //! Injectivity checks of a uv map: face orientation, boundary self-overlap and the largest step along
 //! a direction that flips no face.
 //!
-//! A piecewise-linear map of a disk (with holes) whose faces all keep their orientation and whose
-//! boundary loops stay simple and pairwise disjoint is injective (a local homeomorphism that is
-//! injective on the boundary of a compact connected domain), so these two checks certify a fold-free
+//! A piecewise-linear map of a disk (with holes) whose faces all keep their orientation, whose
+//! boundary loops stay simple and pairwise disjoint, and whose hole loops run clockwise (the outer
+//! loop counter-clockwise) is injective: the number of preimages of a point is the sum of the loops'
+//! winding numbers around it, which is then 0 or 1 everywhere. These checks certify a fold-free
 //! flattening.
 
 use super::frames::{face_uv, twice_signed_area};
@@ -13,7 +14,9 @@ pub(crate) fn flipped_faces(uv: &[[f64; 2]], triangles: &[[u32; 3]]) -> Vec<u32>
     (0..triangles.len()).filter(|&f| twice_signed_area(face_uv(uv, triangles[f])) <= 0.0).map(|f| f as u32).collect()
 }
 
-/// Number of intersecting pairs of non-adjacent boundary segments (0 for simple, disjoint loops).
+/// Number of intersecting pairs of non-adjacent boundary segments, plus the number of hole loops that
+/// do not run clockwise (a counter-clockwise hole is covered twice); 0 for a valid flattening. The
+/// outer loop is the one with the largest signed area.
 ///
 /// Segments are bucketed in a uniform grid of cells about twice the mean segment length, so the
 /// check runs in about linear time; pairs are deduplicated before counting.
@@ -73,7 +76,27 @@ pub(crate) fn boundary_overlaps(uv: &[[f64; 2]], loops: &[Vec<u32>]) -> usize {
     }
     pairs.sort_unstable();
     pairs.dedup();
-    pairs.len()
+    pairs.len() + misoriented_holes(uv, loops)
+}
+
+/// Hole loops (all but the one with the largest signed area) whose signed area is not negative.
+fn misoriented_holes(uv: &[[f64; 2]], loops: &[Vec<u32>]) -> usize {
+    if loops.len() < 2 {
+        return 0;
+    }
+    let areas: Vec<f64> = loops
+        .iter()
+        .map(|l| {
+            (0..l.len())
+                .map(|i| {
+                    let (p, q) = (uv[l[i] as usize], uv[l[(i + 1) % l.len()] as usize]);
+                    p[0] * q[1] - q[0] * p[1]
+                })
+                .sum()
+        })
+        .collect();
+    let outer = (0..areas.len()).max_by(|&a, &b| areas[a].total_cmp(&areas[b])).unwrap_or(0);
+    (0..areas.len()).filter(|&l| l != outer && areas[l] >= 0.0).count()
 }
 
 fn orient(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
@@ -156,13 +179,16 @@ mod tests {
         let l = vec![vec![0, 1, 2, 3]];
         assert_eq!(boundary_overlaps(&bowtie, &l), 1);
         assert_eq!(boundary_overlaps(&square, &l), 0);
-        // Two disjoint loops, then a loop crossing the other.
+        // Two disjoint loops: an inner loop listed counter-clockwise is a hole covered twice, a
+        // clockwise one is a proper hole; then a hole crossing the outline (two crossings).
         let mut two: Vec<[f64; 2]> = square.to_vec();
         two.extend([[0.25, 0.25], [0.75, 0.25], [0.75, 0.75], [0.25, 0.75]]);
         let loops = vec![vec![0, 1, 2, 3], vec![4, 5, 6, 7]];
-        assert_eq!(boundary_overlaps(&two, &loops), 0);
+        assert_eq!(boundary_overlaps(&two, &loops), 1);
+        let clockwise_hole = vec![vec![0, 1, 2, 3], vec![7, 6, 5, 4]];
+        assert_eq!(boundary_overlaps(&two, &clockwise_hole), 0);
         two[6] = [1.5, 0.75];
-        assert_eq!(boundary_overlaps(&two, &loops), 2);
+        assert_eq!(boundary_overlaps(&two, &clockwise_hole), 2);
     }
 
     #[test]

@@ -34,7 +34,8 @@ pub enum FlattenStart {
 pub struct FlattenReport {
     /// Faces whose uv triangle is not counter-clockwise (0 on success).
     pub flipped_triangles: usize,
-    /// Intersecting pairs of non-adjacent boundary segments (0 on success).
+    /// Intersecting pairs of non-adjacent boundary segments, plus hole loops that do not run
+    /// clockwise in uv (0 on success).
     pub boundary_overlaps: usize,
     /// Smallest edge-length ratio.
     pub edge_ratio_min: f64,
