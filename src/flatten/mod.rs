@@ -13,8 +13,9 @@
 //!    about threefold (10-13 instead of 26-45 on the built-in roofs). Stop after `max_iterations` or
 //!    when an iteration lowers the energy by less than `relative_tolerance` (relative).
 //! 3. **Check** every face's orientation and the boundary loops for self-overlap (uniform-grid
-//!    segment intersection). A locally injective map whose boundary loops are simple and disjoint is
-//!    injective.
+//!    segment intersection) and hole orientation. A locally injective map whose boundary loops are
+//!    simple and disjoint, with the holes clockwise, is injective (every point's preimage count is a
+//!    sum of winding numbers, then 0 or 1).
 //! 4. **Fallback** when the check fails: from the injective start, ARAP iterations whose steps are
 //!    bounded by 0.8 of the first flip time (Smith & Schaefer 2015, "Bijective parameterization with
 //!    free boundaries") and halved until the boundary stays simple. Every iterate is injective by
