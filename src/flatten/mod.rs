@@ -10,7 +10,7 @@
 //!    Cholesky, AMD ordering, `Par::Seq`) with one vertex pinned by a diagonal penalty, so the system
 //!    is positive definite and every iteration costs a local step and two triangular solves.
 //!    Anderson acceleration (depth 5, Peng et al. 2018) with an energy safeguard cuts the iterations
-//!    about threefold (10-13 instead of 26-45 on the built-in roofs). Stop after `max_iterations` or
+//!    up to fourfold (5-13 instead of 5-45 iterations on the built-in roofs). Stop after `max_iterations` or
 //!    when an iteration lowers the energy by less than `relative_tolerance` (relative).
 //! 3. **Check** every face's orientation and the boundary loops for self-overlap (uniform-grid
 //!    segment intersection) and hole orientation. A locally injective map whose boundary loops are
