@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 mod common;
+mod flatten;
 // [subcommand modules]
 
 /// Structured triangular gridshells on free-form roofs.
@@ -16,12 +17,18 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Flatten a roof mesh without folds (Squisher replacement); writes the flat mesh.
+    Flatten(flatten::Args),
+    /// Map points of a flat mesh back onto its 3D surface (SquishBack replacement).
+    MapBack(flatten::MapBackArgs),
     // [subcommands]
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: common::CliResult = match cli.command {
+        Command::Flatten(a) => flatten::run(a),
+        Command::MapBack(a) => flatten::run_map_back(a),
         // [dispatch]
     };
     match result {
