@@ -94,8 +94,9 @@ pub struct MapBackArgs {
     pub flat: PathBuf,
     /// The 3D surface it was flattened from (same vertices and faces).
     pub surface: PathBuf,
-    /// Points `u,v` in the flat mesh's units.
-    #[arg(long, num_args = 1.., required = true, value_parser = parse_uv, allow_hyphen_values = true)]
+    /// Points `u,v` in the flat mesh's units. A point with a negative u starts with `-`: give it as
+    /// `--points=-3,2` (the option may be repeated).
+    #[arg(long, num_args = 1.., required = true, value_parser = parse_uv)]
     pub points: Vec<[f64; 2]>,
     /// Map points outside the flat mesh to its nearest boundary point instead of reporting them.
     #[arg(long)]
