@@ -8,6 +8,7 @@ mod demo;
 mod remesh;
 mod surface;
 mod validate;
+mod flatten;
 // [subcommand modules]
 mod analyze;
 mod evaluate;
@@ -35,6 +36,10 @@ enum Command {
     Demo(demo::Args),
     /// Remesh a roof isotropically (near-equilateral triangles of a target edge length).
     Remesh(remesh::Args),
+    /// Flatten a roof mesh without folds (Squisher replacement); writes the flat mesh.
+    Flatten(flatten::Args),
+    /// Map points of a flat mesh back onto its 3D surface (SquishBack replacement).
+    MapBack(flatten::MapBackArgs),
     // [subcommands]
     /// List a problem's genes, objectives and constraints (JSON), for external optimisers.
     Genes(genes::Args),
@@ -54,6 +59,8 @@ fn main() -> ExitCode {
         Command::Validate(a) => validate::run(a),
         Command::Demo(a) => demo::run(a),
         Command::Remesh(a) => remesh::run(a),
+        Command::Flatten(a) => flatten::run(a),
+        Command::MapBack(a) => flatten::run_map_back(a),
         // [dispatch]
         Command::Genes(a) => genes::run(a),
         Command::Evaluate(a) => evaluate::run(a),
