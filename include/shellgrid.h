@@ -1231,13 +1231,27 @@ typedef struct SgSurfaceParams {
    */
   uint32_t struct_size;
   /**
-   * Padding, keep 0.
+   * Flattening: `SG_FLATTEN_MODE_ISOMETRIC` (ARAP, default) or `SG_FLATTEN_MODE_PLAN` (vertical
+   * projection of a height field).
    */
-  uint32_t reserved;
+  int32_t flatten_mode;
   /**
    * Length of one model unit in metres (0.001 for millimetres). Default 1.
    */
   double model_unit_m;
+  /**
+   * Remesh target length L, model units; 0 skips the remesh (M2 = M1, for an already isotropic mesh).
+   * Default 0: set it, e.g. to a third of the grid length.
+   */
+  double remesh_length;
+  /**
+   * Remesh iterations. Default 10.
+   */
+  uint32_t remesh_iterations;
+  /**
+   * Maximum flattening (ARAP) iterations. Default 100.
+   */
+  uint32_t flatten_iterations;
   /**
    * Boundary vertices turning by more than this are outline corners, degrees. Default 30.
    */
@@ -1719,10 +1733,12 @@ struct SgSurfaceParams sg_surface_params_default(void);
 
 /**
  * Prepares the roof mesh (`xyz`: `3 * n_vertices` doubles, `tri`: `3 * n_tri` indices, normals up)
- * for grid evaluations and writes a new handle to `*out`. The flat domain is the plan projection of
- * the roof (valid for height-field roofs); the mesh is validated first.
+ * for grid evaluations and writes a new handle to `*out`: remesh (M1 -> M2, when `remesh_length` is
+ * not 0), flatten without folds (M2 -> Mp, isometric or plan), indices. Done once; every
+ * `sg_grid_new` on the handle reuses it.
  * Errors: `SG_ERR_NULL_POINTER`, `SG_ERR_STRUCT_SIZE`, mesh validation codes, `SG_ERR_INVALID_ARGUMENT`
- * (model unit not positive), `SG_ERR_NON_FINITE`.
+ * (model unit or remesh length not positive, unknown flatten mode), `SG_ERR_NON_FINITE`, the
+ * remesher's `SG_ERR_TOO_LARGE`, the flattening's codes (`SG_ERR_NOT_HEIGHT_FIELD`, ...).
  */
 int32_t sg_surface_new(const double *xyz,
                        size_t n_vertices,

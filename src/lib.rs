@@ -31,8 +31,8 @@ pub use error::{Error, Result};
 pub use flatten::{flatten, FlattenMode, FlattenOptions, FlattenReport, Flattening, Location};
 pub use mesh::{MeshInfo, Topology, TriMesh};
 // [stage re-exports]
-pub use remesh::{remesh, RemeshOptions, RemeshReport};
 pub use grid::{Grid, GridParams};
+pub use remesh::{remesh, RemeshOptions, RemeshReport};
 pub use surface::{GridReport, Surface, SurfaceOptions};
 
 /// Crate version (from Cargo.toml).

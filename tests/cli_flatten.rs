@@ -59,7 +59,14 @@ fn plan_mode_on_a_non_height_field_fails_with_a_message() {
     let m = TriMesh::from_flat(&[0., 0., 0., 1., 0., 0., 0., 1., 0., 0.5, 0.2, 1.], &[0, 1, 2, 0, 2, 3]).unwrap();
     let input = scratch("fold.obj");
     io::write_mesh(&input, &m).unwrap();
-    let out = shellgrid().arg("flatten").arg(&input).arg("-o").arg(scratch("fold-flat.obj")).args(["--mode", "plan"]).output().unwrap();
+    let out = shellgrid()
+        .arg("flatten")
+        .arg(&input)
+        .arg("-o")
+        .arg(scratch("fold-flat.obj"))
+        .args(["--mode", "plan"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("not a height field"));
 }

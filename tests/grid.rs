@@ -305,11 +305,16 @@ fn fixed_points_hold_their_nodes() {
 fn writers_round_trip_counts() {
     let s = surface("saddle");
     let (g, r) = s.grid(&GridParams::with_length(1.4)).unwrap();
-    let obj = shellgrid::grid::write::obj_string(&g, true);
+    let obj = shellgrid::grid::write::obj_string(&g, true).unwrap();
+    let (back, _) = shellgrid::mesh::io::parse_obj(&obj).unwrap();
+    assert_eq!(back, g.mesh(), "the OBJ reads back bit for bit");
     assert_eq!(obj.lines().filter(|l| l.starts_with("v ")).count(), g.n_nodes());
     assert_eq!(obj.lines().filter(|l| l.starts_with("f ")).count(), g.triangles.len());
     assert_eq!(obj.lines().filter(|l| l.starts_with("l ")).count(), g.members.len());
-    assert_eq!(shellgrid::grid::write::obj_string(&g, false).lines().filter(|l| l.starts_with("l ")).count(), 0);
+    assert_eq!(
+        shellgrid::grid::write::obj_string(&g, false).unwrap().lines().filter(|l| l.starts_with("l ")).count(),
+        0
+    );
     let json: serde_json::Value = serde_json::from_str(&shellgrid::grid::write::json_string(&g)).unwrap();
     assert_eq!(json["positions"].as_array().unwrap().len(), g.n_nodes());
     assert_eq!(json["members"].as_array().unwrap().len(), g.members.len());

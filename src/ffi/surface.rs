@@ -1,8 +1,13 @@
 //! C ABI for prepared surfaces (`SgSurface`): a roof mesh with its flat domain and spatial indices,
 //! built once and shared (immutable, thread-safe) by every grid evaluation.
 
+use super::flatten::{SG_FLATTEN_MODE_ISOMETRIC, SG_FLATTEN_MODE_PLAN};
+use super::status::SG_ERR_INVALID_ARGUMENT;
 use super::{arg, check_struct_size, copy_out, ffi_boundary, out, FfiError};
+use crate::flatten::{FlattenMode, FlattenOptions};
 use crate::metrics::MetricsOptions;
+use crate::prepare::PrepareOptions;
+use crate::remesh::RemeshOptions;
 use crate::surface::{Surface, SurfaceOptions};
 
 /// Opaque handle to a prepared surface. Create with `sg_surface_new`, release with `sg_surface_free`.
@@ -16,10 +21,18 @@ pub struct SgSurface {
 pub struct SgSurfaceParams {
     /// Set to `sizeof(SgSurfaceParams)`.
     pub struct_size: u32,
-    /// Padding, keep 0.
-    pub reserved: u32,
+    /// Flattening: `SG_FLATTEN_MODE_ISOMETRIC` (ARAP, default) or `SG_FLATTEN_MODE_PLAN` (vertical
+    /// projection of a height field).
+    pub flatten_mode: i32,
     /// Length of one model unit in metres (0.001 for millimetres). Default 1.
     pub model_unit_m: f64,
+    /// Remesh target length L, model units; 0 skips the remesh (M2 = M1, for an already isotropic mesh).
+    /// Default 0: set it, e.g. to a third of the grid length.
+    pub remesh_length: f64,
+    /// Remesh iterations. Default 10.
+    pub remesh_iterations: u32,
+    /// Maximum flattening (ARAP) iterations. Default 100.
+    pub flatten_iterations: u32,
     /// Boundary vertices turning by more than this are outline corners, degrees. Default 30.
     pub feature_angle_deg: f64,
     /// Member length-type tolerance of the metrics, metres. Default 0.001.
@@ -32,18 +45,23 @@ pub extern "C" fn sg_surface_params_default() -> SgSurfaceParams {
     let d = SurfaceOptions::default();
     SgSurfaceParams {
         struct_size: std::mem::size_of::<SgSurfaceParams>() as u32,
-        reserved: 0,
+        flatten_mode: SG_FLATTEN_MODE_ISOMETRIC,
         model_unit_m: d.model_unit_m,
+        remesh_length: 0.0,
+        remesh_iterations: RemeshOptions::DEFAULT_ITERATIONS,
+        flatten_iterations: FlattenOptions::default().max_iterations as u32,
         feature_angle_deg: d.feature_angle_deg,
         length_tolerance_m: d.metrics.length_tolerance_m,
     }
 }
 
 /// Prepares the roof mesh (`xyz`: `3 * n_vertices` doubles, `tri`: `3 * n_tri` indices, normals up)
-/// for grid evaluations and writes a new handle to `*out`. The flat domain is the plan projection of
-/// the roof (valid for height-field roofs); the mesh is validated first.
+/// for grid evaluations and writes a new handle to `*out`: remesh (M1 -> M2, when `remesh_length` is
+/// not 0), flatten without folds (M2 -> Mp, isometric or plan), indices. Done once; every
+/// `sg_grid_new` on the handle reuses it.
 /// Errors: `SG_ERR_NULL_POINTER`, `SG_ERR_STRUCT_SIZE`, mesh validation codes, `SG_ERR_INVALID_ARGUMENT`
-/// (model unit not positive), `SG_ERR_NON_FINITE`.
+/// (model unit or remesh length not positive, unknown flatten mode), `SG_ERR_NON_FINITE`, the
+/// remesher's `SG_ERR_TOO_LARGE`, the flattening's codes (`SG_ERR_NOT_HEIGHT_FIELD`, ...).
 #[no_mangle]
 pub unsafe extern "C" fn sg_surface_new(
     xyz: *const f64,
@@ -65,7 +83,28 @@ pub unsafe extern "C" fn sg_surface_new(
             feature_angle_deg: params.feature_angle_deg,
             metrics: MetricsOptions { length_tolerance_m: params.length_tolerance_m },
         };
-        let inner = Surface::plan_projection(mesh, &options)?;
+        crate::error::ensure_finite("remesh_length", params.remesh_length)?;
+        let mode = match params.flatten_mode {
+            SG_FLATTEN_MODE_ISOMETRIC => FlattenMode::Isometric,
+            SG_FLATTEN_MODE_PLAN => FlattenMode::Plan,
+            m => {
+                return Err(FfiError::new(
+                    SG_ERR_INVALID_ARGUMENT,
+                    format!("`params.flatten_mode` {m} is not an SG_FLATTEN_MODE_* value"),
+                ))
+            }
+        };
+        let prepare = PrepareOptions {
+            surface: options,
+            remesh_length: (params.remesh_length != 0.0).then_some(params.remesh_length),
+            remesh_iterations: params.remesh_iterations,
+            flatten: FlattenOptions {
+                mode,
+                max_iterations: params.flatten_iterations as usize,
+                ..FlattenOptions::default()
+            },
+        };
+        let (inner, _) = Surface::prepare(&mesh, &prepare)?;
         *slot = Box::into_raw(Box::new(SgSurface { inner }));
         Ok(())
     })

@@ -2,37 +2,35 @@
 
 use super::Grid;
 use crate::error::{Error, Result};
-use std::fmt::Write as _;
+use crate::mesh::io;
 use std::path::Path;
 
-/// The grid as OBJ text: `v` lines, `f` lines (1-based), and with `members` one `l` line per member.
-pub fn obj_string(grid: &Grid, members: bool) -> String {
-    let mut s = String::with_capacity(grid.n_nodes() * 40 + grid.triangles.len() * 20);
-    let _ = writeln!(
-        s,
-        "# shellgrid grid: {} nodes, {} triangles, {} members",
-        grid.n_nodes(),
-        grid.triangles.len(),
-        grid.members.len()
-    );
+/// The grid as OBJ text (through [`crate::mesh::io`], shortest round-trip floats): a header with the
+/// parameters, `v` and `f` lines, and with `members` one `l` line per member.
+///
+/// # Errors
+/// As [`io::obj_string`] (non-finite positions).
+pub fn obj_string(grid: &Grid, members: bool) -> Result<String> {
+    io::obj_string(&grid.mesh(), &obj_extras(grid, members))
+}
+
+fn obj_extras(grid: &Grid, members: bool) -> io::ObjExtras {
     let p = &grid.params;
-    let _ = writeln!(
-        s,
-        "# l = {} angle = {} deg dx = {} dy = {} model_unit_m = {}",
-        p.length, p.angle_deg, p.dx, p.dy, grid.model_unit_m
-    );
-    for v in &grid.positions {
-        let _ = writeln!(s, "v {} {} {}", v.x, v.y, v.z);
+    io::ObjExtras {
+        comments: vec![
+            format!(
+                "grid: {} nodes, {} triangles, {} members",
+                grid.n_nodes(),
+                grid.triangles.len(),
+                grid.members.len()
+            ),
+            format!(
+                "l = {} angle = {} deg dx = {} dy = {} model_unit_m = {}",
+                p.length, p.angle_deg, p.dx, p.dy, grid.model_unit_m
+            ),
+        ],
+        lines: if members { grid.members.iter().map(|m| m.to_vec()).collect() } else { Vec::new() },
     }
-    for t in &grid.triangles {
-        let _ = writeln!(s, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1);
-    }
-    if members {
-        for m in &grid.members {
-            let _ = writeln!(s, "l {} {}", m[0] + 1, m[1] + 1);
-        }
-    }
-    s
 }
 
 /// Writes [`obj_string`] to `path`.
@@ -40,7 +38,7 @@ pub fn obj_string(grid: &Grid, members: bool) -> String {
 /// # Errors
 /// [`Error::Io`] when the file cannot be written.
 pub fn write_obj(grid: &Grid, path: &Path, members: bool) -> Result<()> {
-    write_text(path, &obj_string(grid, members))
+    io::write_obj(path, &grid.mesh(), &obj_extras(grid, members))
 }
 
 /// The grid as JSON: positions, triangles, members, boundary, flags, valences, parameters.

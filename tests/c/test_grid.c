@@ -61,10 +61,27 @@ static void test_surface(void) {
     CHECK(nuv == 4);
     CHECK_STATUS(sg_surface_uv(s, uv, 7, &nuv), SG_ERR_BUFFER_TOO_SMALL);
     CHECK_STATUS(sg_surface_uv(s, uv, 8, &nuv), SG_OK);
-    CHECK(uv[2] == 1.0 && uv[3] == 0.0);
+    CHECK(fabs(uv[2] - 1.0) < 1e-12 && fabs(uv[3]) < 1e-12); /* a flat square flattens onto itself */
     CHECK_STATUS(sg_surface_uv(s, uv, 8, NULL), SG_ERR_NULL_POINTER);
     sg_surface_free(s);
     sg_surface_free(NULL);
+
+    /* Remesh + flatten options: an unknown flatten mode, a NaN remesh length, a too-small remesh. */
+    SgSurfaceParams prep = sg_surface_params_default();
+    CHECK(prep.flatten_mode == SG_FLATTEN_MODE_ISOMETRIC && prep.remesh_length == 0.0 && prep.remesh_iterations == 10);
+    prep.flatten_mode = 7;
+    CHECK_STATUS(sg_surface_new(xyz, 4, tri, 2, &prep, &s), SG_ERR_INVALID_ARGUMENT);
+    prep = sg_surface_params_default();
+    prep.remesh_length = NAN;
+    CHECK_STATUS(sg_surface_new(xyz, 4, tri, 2, &prep, &s), SG_ERR_NON_FINITE);
+    prep.remesh_length = 1e-7;
+    CHECK_STATUS(sg_surface_new(xyz, 4, tri, 2, &prep, &s), SG_ERR_TOO_LARGE);
+    prep.remesh_length = 0.25;
+    prep.flatten_mode = SG_FLATTEN_MODE_PLAN;
+    CHECK_STATUS(sg_surface_new(xyz, 4, tri, 2, &prep, &s), SG_OK);
+    CHECK_STATUS(sg_surface_m2(s, NULL, 0, NULL, 0, &nv, &nt), SG_OK);
+    CHECK(nv > 4 && nt > 2); /* the remesher refined the square */
+    sg_surface_free(s);
 }
 
 static void test_grid_on_case_study(void) {

@@ -6,6 +6,7 @@ use shellgrid::frame::{
     analyze, write_fe_model, BucklingOptions, GridLoadCase, KgTorsion, Material, Section, StructureOptions,
     SupportKind, SupportSpec,
 };
+use shellgrid::mesh::Point;
 use shellgrid::{surfaces, Error};
 use std::path::PathBuf;
 
@@ -19,6 +20,23 @@ pub struct Args {
     /// units and suggested supports are the defaults.
     #[arg(long)]
     builtin: Option<String>,
+    /// Model units: mm, cm or m (default m; built-ins: their own).
+    #[arg(long)]
+    units: Option<String>,
+    /// The structural model.
+    #[command(flatten)]
+    structure: StructureArgs,
+    /// Run the analysis this many times and report the fastest (for timing).
+    #[arg(long, default_value_t = 1)]
+    repeat: usize,
+    /// Print a JSON report instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The structural model options, shared by `shellgrid analyze` and `shellgrid grid --analyze`.
+#[derive(clap::Args)]
+pub struct StructureArgs {
     /// Supports: `auto:N` (N nodes evenly along the outer boundary) or points `x,y,z;x,y,z;...`
     /// (model units, snapped to the nearest boundary node). Default: auto:6, or the built-in's points.
     #[arg(long)]
@@ -38,9 +56,6 @@ pub struct Args {
     /// Add the members' self-weight.
     #[arg(long)]
     self_weight: bool,
-    /// Model units: mm, cm, m, in, ft, or metres per unit as a number (default m; built-ins: their own).
-    #[arg(long)]
-    units: Option<String>,
     /// Member section: H<h>x<b>x<tw>x<tf>, RHS<h>x<b>x<t>, SHS<a>x<t>, CHS<d>x<t> (mm).
     #[arg(long, default_value = "H250x120x6x8")]
     section: String,
@@ -58,28 +73,7 @@ pub struct Args {
     kg_torsion: String,
     /// Write the FE model with its results as JSON.
     #[arg(long)]
-    fe_model: Option<PathBuf>,
-    /// Run the analysis this many times and report the fastest (for timing).
-    #[arg(long, default_value_t = 1)]
-    repeat: usize,
-    /// Print a JSON report instead of text.
-    #[arg(long)]
-    json: bool,
-}
-
-fn parse_units(text: &str) -> Result<f64, Error> {
-    match text.trim().to_ascii_lowercase().as_str() {
-        "mm" => Ok(0.001),
-        "cm" => Ok(0.01),
-        "m" => Ok(1.0),
-        "in" => Ok(0.0254),
-        "ft" => Ok(0.3048),
-        other => other.parse::<f64>().ok().filter(|v| v.is_finite() && *v > 0.0).ok_or_else(|| Error::UnknownName {
-            kind: "unit".into(),
-            name: text.into(),
-            known: "mm, cm, m, in, ft, or metres per model unit".into(),
-        }),
-    }
+    pub fe_model: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> CliResult {
@@ -90,42 +84,11 @@ pub fn run(args: Args) -> CliResult {
         (None, None) => return Err(Error::invalid("GRID", "give a grid file or --builtin NAME")),
     };
     let model_unit_m = match (&args.units, builtin) {
-        (Some(u), _) => parse_units(u)?,
+        (Some(u), _) => shellgrid::surface::model_unit_m(u)?,
         (None, Some(b)) => b.model_unit_m,
         (None, None) => 1.0,
     };
-    let supports = match (&args.supports, builtin) {
-        (Some(s), _) => SupportSpec::parse(s)?,
-        (None, Some(b)) => SupportSpec::Points(b.supports.clone()),
-        (None, None) => SupportSpec::default(),
-    };
-    let torsion = match args.kg_torsion.to_ascii_lowercase().as_str() {
-        "omit" => KgTorsion::Omit,
-        "polar" => KgTorsion::PolarRadius,
-        other => {
-            return Err(Error::UnknownName {
-                kind: "kg torsion".into(),
-                name: other.into(),
-                known: "omit, polar".into(),
-            })
-        }
-    };
-    let opts = StructureOptions {
-        section: Section::parse(&args.section)?,
-        material: Material::parse(&args.material)?,
-        load_cases: vec![GridLoadCase {
-            area_load_kn_m2: args.load,
-            on_plan: args.plan_load,
-            self_weight: args.self_weight,
-            ..Default::default()
-        }],
-        model_unit_m,
-        supports,
-        support_kind: SupportKind::parse(&args.support_kind)?,
-        support_tolerance: args.support_tolerance,
-        member_normals: None,
-        buckling: BucklingOptions { modes: args.buckling, subdivisions: args.subdivisions, torsion, case: 0 },
-    };
+    let opts = args.structure.options(model_unit_m, builtin.map(|b| &b.supports[..]))?;
     let static_only = StructureOptions { buckling: BucklingOptions { modes: 0, ..opts.buckling }, ..opts.clone() };
     let time = |o: &StructureOptions| -> Result<(f64, shellgrid::frame::FrameResult), Error> {
         let mut best = f64::INFINITY;
@@ -140,12 +103,12 @@ pub fn run(args: Args) -> CliResult {
     };
     let (static_seconds, mut result) = time(&static_only)?;
     let mut buckling_seconds = None;
-    if args.buckling > 0 {
+    if args.structure.buckling > 0 {
         let (t, r) = time(&opts)?;
         buckling_seconds = Some(t);
         result = r;
     }
-    if let Some(path) = &args.fe_model {
+    if let Some(path) = &args.structure.fe_model {
         write_fe_model(&result, model_unit_m, path)?;
     }
     let c = &result.cases[0];
@@ -178,27 +141,7 @@ pub fn run(args: Args) -> CliResult {
         });
         println!("{}", serde_json::to_string_pretty(&report).expect("a JSON value serialises"));
     } else {
-        println!("nodes {}  members {}  free DOFs {}", result.n_nodes, result.n_members, result.n_free_dofs);
-        for s in &result.supports {
-            println!("support at node {} (snap distance {:.3} model units)", s.node, s.snap_distance);
-        }
-        println!(
-            "strain energy U       {:.6e} J (element sum {:.6e} J, rel. diff {:.1e})",
-            c.strain_energy_j, c.element_energy_j, c.energy_relative_difference
-        );
-        println!("equilibrium residual  {:.1e}", c.equilibrium_residual);
-        println!("max displacement      {:.6e} m at node {}", c.max_displacement_m, c.max_displacement_node);
-        println!(
-            "max stress            {:.4e} Pa, utilisation {:.4} (member {})",
-            c.max_stress_pa, c.max_utilisation, c.max_utilisation_member
-        );
-        println!("mass                  {:.3} kg", result.mass_kg);
-        if let Some(b) = &result.buckling {
-            println!(
-                "buckling factors      {:?} ({} subdivisions, converged {})",
-                b.factors, b.subdivisions, b.converged
-            );
-        }
+        print!("{}", summary_text(&result));
         println!(
             "time                  {:.3} ms static{}",
             static_seconds * 1e3,
@@ -206,4 +149,77 @@ pub fn run(args: Args) -> CliResult {
         );
     }
     Ok(())
+}
+
+impl StructureArgs {
+    /// The analysis options for a grid in `model_unit_m`; `default_supports` (a built-in roof's
+    /// points) apply when `--supports` is not given, else `auto:6`.
+    pub fn options(&self, model_unit_m: f64, default_supports: Option<&[Point]>) -> Result<StructureOptions, Error> {
+        let supports = match (&self.supports, default_supports) {
+            (Some(s), _) => SupportSpec::parse(s)?,
+            (None, Some(points)) => SupportSpec::Points(points.to_vec()),
+            (None, None) => SupportSpec::default(),
+        };
+        let torsion = match self.kg_torsion.to_ascii_lowercase().as_str() {
+            "omit" => KgTorsion::Omit,
+            "polar" => KgTorsion::PolarRadius,
+            other => {
+                return Err(Error::UnknownName {
+                    kind: "kg torsion".into(),
+                    name: other.into(),
+                    known: "omit, polar".into(),
+                })
+            }
+        };
+        let opts = StructureOptions {
+            section: Section::parse(&self.section)?,
+            material: Material::parse(&self.material)?,
+            load_cases: vec![GridLoadCase {
+                area_load_kn_m2: self.load,
+                on_plan: self.plan_load,
+                self_weight: self.self_weight,
+                ..Default::default()
+            }],
+            model_unit_m,
+            supports,
+            support_kind: SupportKind::parse(&self.support_kind)?,
+            support_tolerance: self.support_tolerance,
+            member_normals: None,
+            buckling: BucklingOptions { modes: self.buckling, subdivisions: self.subdivisions, torsion, case: 0 },
+        };
+        Ok(opts)
+    }
+}
+
+/// The text summary of an analysis (counts, supports, energy, displacement, stress, mass, buckling).
+pub fn summary_text(result: &shellgrid::frame::FrameResult) -> String {
+    use std::fmt::Write as _;
+    let case = &result.cases[0];
+    let mut out = String::new();
+    let _ = writeln!(out, "nodes {}  members {}  free DOFs {}", result.n_nodes, result.n_members, result.n_free_dofs);
+    for s in &result.supports {
+        let _ = writeln!(out, "support at node {} (snap distance {:.3} model units)", s.node, s.snap_distance);
+    }
+    let _ = writeln!(
+        out,
+        "strain energy U       {:.6e} J (element sum {:.6e} J, rel. diff {:.1e})",
+        case.strain_energy_j, case.element_energy_j, case.energy_relative_difference
+    );
+    let _ = writeln!(out, "equilibrium residual  {:.1e}", case.equilibrium_residual);
+    let _ =
+        writeln!(out, "max displacement      {:.6e} m at node {}", case.max_displacement_m, case.max_displacement_node);
+    let _ = writeln!(
+        out,
+        "max stress            {:.4e} Pa, utilisation {:.4} (member {})",
+        case.max_stress_pa, case.max_utilisation, case.max_utilisation_member
+    );
+    let _ = writeln!(out, "mass                  {:.3} kg", result.mass_kg);
+    if let Some(b) = &result.buckling {
+        let _ = writeln!(
+            out,
+            "buckling factors      {:?} ({} subdivisions, converged {})",
+            b.factors, b.subdivisions, b.converged
+        );
+    }
+    out
 }

@@ -79,7 +79,11 @@ fn print_report(r: &FlattenReport, output: &std::path::Path) {
         r.edge_ratio_min,
         r.edge_ratio_max
     );
-    println!("area distortion   max {:.4} %, mean {:.4} %", 100.0 * r.area_distortion_max, 100.0 * r.area_distortion_mean);
+    println!(
+        "area distortion   max {:.4} %, mean {:.4} %",
+        100.0 * r.area_distortion_max,
+        100.0 * r.area_distortion_mean
+    );
     println!("angle distortion  max {:.4}, mean {:.4}", r.angle_distortion_max, r.angle_distortion_mean);
     println!("seconds           {:.4}", r.seconds);
     for w in &r.warnings {
@@ -138,11 +142,18 @@ pub fn run_map_back(args: MapBackArgs) -> CliResult {
         .points
         .iter()
         .map(|&uv| {
-            let hit = if args.clamp { Some(flattening.locate_clamped(uv)) } else { flattening.locate(uv).map(|l| (l, 0.0)) };
+            let hit =
+                if args.clamp { Some(flattening.locate_clamped(uv)) } else { flattening.locate(uv).map(|l| (l, 0.0)) };
             match hit {
                 Some((loc, distance)) => {
                     let p = flattening.surface_point(&loc);
-                    Mapped { uv, point: Some([p.x, p.y, p.z]), face: Some(loc.face), bary: Some(loc.bary), distance: Some(distance) }
+                    Mapped {
+                        uv,
+                        point: Some([p.x, p.y, p.z]),
+                        face: Some(loc.face),
+                        bary: Some(loc.bary),
+                        distance: Some(distance),
+                    }
                 }
                 None => Mapped { uv, point: None, face: None, bary: None, distance: None },
             }

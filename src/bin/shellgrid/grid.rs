@@ -1,12 +1,14 @@
 //! `shellgrid grid`: a structured triangular grid on a roof (lattice, snap, map back, smooth,
 //! metrics), written as OBJ with optional SVG pictures and a JSON report.
 
+use crate::analyze::StructureArgs;
 use crate::common::CliResult;
+use shellgrid::flatten::FlattenMode;
 use shellgrid::grid::{svg, write, GridParams};
-use shellgrid::mesh::{Point, TriMesh};
+use shellgrid::prepare::PrepareOptions;
 use shellgrid::surface::{model_unit_m, Surface, SurfaceOptions};
 use shellgrid::{surfaces, Error};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Arguments of `shellgrid grid`.
 #[derive(clap::Args)]
@@ -53,6 +55,18 @@ pub struct Args {
     /// The grid itself (positions, triangles, members, boundary, flags, parameters) as JSON.
     #[arg(long)]
     grid_json: Option<PathBuf>,
+    /// Remesh target length, model units (default: a third of --length; 0 skips the remesh).
+    #[arg(long)]
+    remesh_length: Option<f64>,
+    /// Flattening: isometric (ARAP, default) or plan (vertical projection of a height field).
+    #[arg(long, default_value = "isometric")]
+    flatten: String,
+    /// Also analyse the grid as a space frame (with the structural options below, as `shellgrid analyze`).
+    #[arg(long)]
+    analyze: bool,
+    /// The structural model (used with --analyze).
+    #[command(flatten)]
+    structure: StructureArgs,
     /// Print the full report as JSON instead of the summary table.
     #[arg(long)]
     json: bool,
@@ -60,9 +74,11 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: Args) -> CliResult {
+    let mut builtin_supports = None;
     let (mesh, unit, default_length, title) = match (&args.surface, &args.input) {
         (Some(name), _) => {
             let s = surfaces::builtin_cached(name)?;
+            builtin_supports = Some(&s.supports[..]);
             let unit = match &args.units {
                 Some(u) => model_unit_m(u)?,
                 None => s.model_unit_m,
@@ -71,13 +87,29 @@ pub fn run(args: Args) -> CliResult {
         }
         (None, Some(path)) => {
             let unit = model_unit_m(args.units.as_deref().unwrap_or("mm"))?;
-            (read_obj(path)?, unit, None, path.display().to_string())
+            (shellgrid::mesh::io::read_mesh(path)?.0, unit, None, path.display().to_string())
         }
         (None, None) => return Err(Error::invalid("input", "give an OBJ file or --surface NAME")),
     };
     let length =
         args.length.or(default_length).ok_or_else(|| Error::invalid("--length", "is required for a file input"))?;
-    let surface = Surface::plan_projection(mesh, &SurfaceOptions { model_unit_m: unit, ..Default::default() })?;
+    let options = SurfaceOptions { model_unit_m: unit, ..Default::default() };
+    let mut prepare = PrepareOptions::for_grid_length(length, options);
+    if let Some(r) = args.remesh_length {
+        prepare.remesh_length = (r > 0.0).then_some(r);
+    }
+    prepare.flatten.mode = match args.flatten.as_str() {
+        "isometric" => FlattenMode::Isometric,
+        "plan" => FlattenMode::Plan,
+        other => {
+            return Err(Error::UnknownName {
+                kind: "flatten mode".into(),
+                name: other.into(),
+                known: "isometric, plan".into(),
+            })
+        }
+    };
+    let (surface, _) = Surface::prepare(&mesh, &prepare)?;
     let params = GridParams {
         angle_deg: args.angle,
         dx: args.dx,
@@ -99,53 +131,25 @@ pub fn run(args: Args) -> CliResult {
     if let Some(path) = &args.grid_json {
         write::write_text(path, &write::json_string(&grid))?;
     }
+    let frame = if args.analyze {
+        let result = shellgrid::frame::analyze(&grid.mesh(), &args.structure.options(unit, builtin_supports)?)?;
+        if let Some(path) = &args.structure.fe_model {
+            shellgrid::frame::write_fe_model(&result, unit, path)?;
+        }
+        let text = crate::analyze::summary_text(&result);
+        Some((result, text))
+    } else {
+        None
+    };
     if args.json {
-        let text = serde_json::to_string_pretty(&report).map_err(|e| Error::invalid("report", e.to_string()))?;
+        let doc = serde_json::json!({ "grid": report, "frame": frame.as_ref().map(|(r, _)| r) });
+        let text = serde_json::to_string_pretty(&doc).map_err(|e| Error::invalid("report", e.to_string()))?;
         println!("{text}");
     } else {
         print!("{}", shellgrid::metrics::summary_table(&report.metrics, unit));
-    }
-    Ok(())
-}
-
-/// Minimal OBJ reader (vertices and faces; polygons fanned), until `shellgrid::mesh::io` lands.
-fn read_obj(path: &Path) -> Result<TriMesh, Error> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::Io { path: path.display().to_string(), reason: e.to_string() })?;
-    let mut positions = Vec::new();
-    let mut triangles = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let parse_err = |reason: &str| Error::Parse { format: "OBJ".into(), line: i + 1, reason: reason.into() };
-        let mut it = line.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                let c: Vec<f64> = it
-                    .take(3)
-                    .map(|t| t.parse::<f64>().map_err(|_| parse_err("a vertex needs 3 numbers")))
-                    .collect::<Result<_, _>>()?;
-                if c.len() != 3 {
-                    return Err(parse_err("a vertex needs 3 numbers"));
-                }
-                positions.push(Point::new(c[0], c[1], c[2]));
-            }
-            Some("f") => {
-                let idx: Vec<u32> = it
-                    .map(|t| {
-                        let first = t.split('/').next().unwrap_or("");
-                        let k: i64 = first.parse().map_err(|_| parse_err("a face index must be an integer"))?;
-                        let k = if k < 0 { positions.len() as i64 + k } else { k - 1 };
-                        u32::try_from(k).map_err(|_| parse_err("face index out of range"))
-                    })
-                    .collect::<Result<_, _>>()?;
-                if idx.len() < 3 {
-                    return Err(parse_err("a face needs at least 3 vertices"));
-                }
-                for j in 1..idx.len() - 1 {
-                    triangles.push([idx[0], idx[j], idx[j + 1]]);
-                }
-            }
-            _ => {}
+        if let Some((_, text)) = &frame {
+            print!("{text}");
         }
     }
-    Ok(TriMesh::new(positions, triangles))
+    Ok(())
 }

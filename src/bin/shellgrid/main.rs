@@ -5,10 +5,10 @@ use std::process::ExitCode;
 
 mod common;
 mod demo;
+mod flatten;
 mod remesh;
 mod surface;
 mod validate;
-mod flatten;
 // [subcommand modules]
 mod analyze;
 mod evaluate;
