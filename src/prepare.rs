@@ -25,13 +25,14 @@ pub struct PrepareOptions {
 }
 
 impl PrepareOptions {
-    /// The defaults for grids of member length `grid_length`: remesh at `grid_length / 3` (three
-    /// M2 triangles per grid member keep the barycentric map back accurate), 10 iterations,
-    /// isometric flattening.
-    pub fn for_grid_length(grid_length: f64, surface: SurfaceOptions) -> Self {
+    /// The defaults for grids of member length `grid_length` on `m1`: remesh at `grid_length / 3`
+    /// (three M2 edges per grid member keep the barycentric map back accurate), but never coarser than
+    /// the roof's bounding-box diagonal / 40 (so a huge trial length cannot wipe out the surface),
+    /// 10 iterations, isometric flattening.
+    pub fn for_grid(m1: &TriMesh, grid_length: f64, surface: SurfaceOptions) -> Self {
         PrepareOptions {
             surface,
-            remesh_length: Some(grid_length / 3.0),
+            remesh_length: Some((grid_length / 3.0).min(m1.bbox().diagonal() / 40.0)),
             remesh_iterations: RemeshOptions::DEFAULT_ITERATIONS,
             flatten: FlattenOptions::default(),
         }
@@ -103,7 +104,8 @@ mod tests {
     #[test]
     fn prepared_case_study_gives_a_regular_grid() {
         let s = crate::surfaces::builtin_cached("case-study").unwrap();
-        let opts = PrepareOptions::for_grid_length(
+        let opts = PrepareOptions::for_grid(
+            &s.mesh,
             s.grid_length,
             SurfaceOptions { model_unit_m: s.model_unit_m, ..SurfaceOptions::default() },
         );
@@ -120,7 +122,7 @@ mod tests {
     #[test]
     fn bad_remesh_length_is_an_error() {
         let s = crate::surfaces::builtin_cached("dome").unwrap();
-        let mut opts = PrepareOptions::for_grid_length(1.8, SurfaceOptions::default());
+        let mut opts = PrepareOptions::for_grid(&s.mesh, 1.8, SurfaceOptions::default());
         opts.remesh_length = Some(f64::NAN);
         assert!(Surface::prepare(&s.mesh, &opts).is_err());
         opts.remesh_length = Some(-1.0);

@@ -135,7 +135,7 @@ impl GridProblem {
         let base_params = base_params(&config, builtin.map(|b| b.grid_length))?;
         let smallest_length = smallest_length(&genes, &roles, base_params.length);
         let surface_options = SurfaceOptions { model_unit_m, ..SurfaceOptions::default() };
-        let prepare = prepare_options(&config, surface_options, smallest_length)?;
+        let prepare = prepare_options(&config, &m1, surface_options, smallest_length)?;
         let (surface, _) = Surface::prepare(&m1, &prepare)?;
         let shape = shape_setup(&config.genes, &m1, &surface, base_params.length)?;
         let needs_frame = config.objectives.iter().any(|o| o.needs_frame())
@@ -396,7 +396,7 @@ fn load_surface(
             Ok((b.mesh.clone(), b.model_unit_m, Some(b)))
         }
         SurfaceSource::File(file) => {
-            let (mesh, _) = crate::mesh::io::read_mesh(&base_dir.join(file))?;
+            let (mesh, _) = crate::mesh::io::read_mesh(base_dir.join(file))?;
             let unit = match &config.units {
                 Some(u) => crate::surface::model_unit_m(u)?,
                 None => return Err(problem_error("units", "a file surface needs `units`: mm, cm or m")),
@@ -506,9 +506,14 @@ fn smallest_length(genes: &[GeneSpec], roles: &[Role], fixed: f64) -> f64 {
 
 /// The preparation options of a configuration: remesh at the given length or a third of the
 /// smallest grid length, flatten in the given mode.
-fn prepare_options(config: &ProblemConfig, surface: SurfaceOptions, smallest_length: f64) -> Result<PrepareOptions> {
+fn prepare_options(
+    config: &ProblemConfig,
+    m1: &TriMesh,
+    surface: SurfaceOptions,
+    smallest_length: f64,
+) -> Result<PrepareOptions> {
     let p = &config.prepare;
-    let mut opts = PrepareOptions::for_grid_length(smallest_length, surface);
+    let mut opts = PrepareOptions::for_grid(m1, smallest_length, surface);
     if let Some(l) = p.remesh_length {
         opts.remesh_length = Some(l);
     }

@@ -111,7 +111,7 @@ fn step_validate(demo: &mut Demo) -> Result<String, Error> {
 fn step_prepare(demo: &mut Demo) -> Result<String, Error> {
     let options = SurfaceOptions { model_unit_m: demo.roof.model_unit_m, ..SurfaceOptions::default() };
     let (surface, report) =
-        Surface::prepare(&demo.roof.mesh, &PrepareOptions::for_grid_length(CASE_STUDY_LENGTH_MM, options))?;
+        Surface::prepare(&demo.roof.mesh, &PrepareOptions::for_grid(&demo.roof.mesh, CASE_STUDY_LENGTH_MM, options))?;
     let flat = TriMesh::new(
         surface.uv().iter().map(|p| Point::new(p[0], p[1], 0.0)).collect(),
         surface.m2().triangles.clone(),

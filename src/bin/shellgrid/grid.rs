@@ -94,7 +94,7 @@ pub fn run(args: Args) -> CliResult {
     let length =
         args.length.or(default_length).ok_or_else(|| Error::invalid("--length", "is required for a file input"))?;
     let options = SurfaceOptions { model_unit_m: unit, ..Default::default() };
-    let mut prepare = PrepareOptions::for_grid_length(length, options);
+    let mut prepare = PrepareOptions::for_grid(&mesh, length, options);
     if let Some(r) = args.remesh_length {
         prepare.remesh_length = (r > 0.0).then_some(r);
     }
@@ -142,7 +142,10 @@ pub fn run(args: Args) -> CliResult {
         None
     };
     if args.json {
-        let doc = serde_json::json!({ "grid": report, "frame": frame.as_ref().map(|(r, _)| r) });
+        let mut doc = serde_json::to_value(&report).map_err(|e| Error::invalid("report", e.to_string()))?;
+        if let Some((result, _)) = &frame {
+            doc["frame"] = serde_json::to_value(result).map_err(|e| Error::invalid("report", e.to_string()))?;
+        }
         let text = serde_json::to_string_pretty(&doc).map_err(|e| Error::invalid("report", e.to_string()))?;
         println!("{text}");
     } else {
