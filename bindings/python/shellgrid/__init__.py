@@ -19,7 +19,9 @@ from ._native import (
 )
 from ._native import lib as _lib
 from .builtins import BuiltinSurfaceInfo, builtin_supports, builtin_surface, builtin_surface_info, builtin_surfaces
+from .grid import FrameResult, Grid, GridMetrics
 from .mesh import MeshInfo, validate_mesh
+from .problem import Front, FrontInfo, Gene, Problem
 
 
 def version() -> str:
@@ -35,8 +37,15 @@ def abi_version() -> int:
 __all__ = [
     "ABI_VERSION",
     "BuiltinSurfaceInfo",
+    "FrameResult",
+    "Front",
+    "FrontInfo",
+    "Gene",
+    "Grid",
+    "GridMetrics",
     "LibraryLoadError",
     "MeshInfo",
+    "Problem",
     "ShellgridError",
     "abi_version",
     "builtin_supports",

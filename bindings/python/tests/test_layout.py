@@ -5,11 +5,11 @@ import ctypes
 import pytest
 
 import shellgrid
-from shellgrid import builtins, mesh
+from shellgrid import builtins, grid, mesh, problem
 
 MIRRORS = {
     cls.__name__: cls
-    for module in (mesh, builtins)
+    for module in (mesh, builtins, grid, problem)
     for cls in vars(module).values()
     if isinstance(cls, type) and issubclass(cls, ctypes.Structure) and cls.__name__.startswith("Sg")
 }
@@ -29,7 +29,13 @@ def test_sizes_and_offsets(name, c_layout):
 
 
 @pytest.mark.parametrize("fn, cls", [("sg_mesh_info_default", mesh.SgMeshInfo),
-                                     ("sg_builtin_surface_info_default", builtins.SgBuiltinSurfaceInfo)])
+                                     ("sg_builtin_surface_info_default", builtins.SgBuiltinSurfaceInfo),
+                                     ("sg_gene_info_default", problem.SgGeneInfo),
+                                     ("sg_optimize_params_default", problem.SgOptimizeParams),
+                                     ("sg_front_info_default", problem.SgFrontInfo),
+                                     ("sg_grid_metrics_default", grid.SgGridMetrics),
+                                     ("sg_structure_params_default", grid.SgStructureParams),
+                                     ("sg_frame_result_default", grid.SgFrameResult)])
 def test_library_defaults_have_our_size(fn, cls):
     from shellgrid import _native
 

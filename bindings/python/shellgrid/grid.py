@@ -1,0 +1,303 @@
+"""Grids and their space-frame analysis: ``SgGrid`` (``sg_grid_*``) and ``sg_grid_analyze``.
+
+A :class:`Grid` comes from :meth:`shellgrid.Problem.decode`; it is immutable on the C side and stays valid
+after its problem is closed.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import json
+from dataclasses import dataclass, fields
+
+from . import _native
+
+try:
+    import numpy as np
+except ImportError:  # the mesh functions work without numpy; grids and problems need it
+    np = None
+
+
+def require_numpy(what: str) -> None:
+    """Raises ImportError naming ``what`` when numpy is not installed."""
+    if np is None:
+        raise ImportError(f"shellgrid.{what} needs numpy: pip install numpy")
+
+_grid_p = ctypes.c_void_p
+
+
+class SgGridParams(ctypes.Structure):
+    """Mirror of the C ``SgGridParams`` (parameters of ``sg_grid_new``; kept for the layout drift test and the
+    C# binding's counterpart). Field order and types must match include/shellgrid.h exactly."""
+
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("has_anchor", ctypes.c_int32),
+        ("length", ctypes.c_double),
+        ("angle_deg", ctypes.c_double),
+        ("dx", ctypes.c_double),
+        ("dy", ctypes.c_double),
+        ("anchor", ctypes.c_double * 2),
+        ("nx", ctypes.c_uint32),
+        ("ny", ctypes.c_uint32),
+        ("boundary_iterations", ctypes.c_uint32),
+        ("interior_iterations", ctypes.c_uint32),
+        ("strength", ctypes.c_double),
+        ("min_angle_deg", ctypes.c_double),
+        ("polish_angle_deg", ctypes.c_double),
+        ("fixed_points", ctypes.POINTER(ctypes.c_double)),
+        ("n_fixed_points", ctypes.c_size_t),
+    ]
+
+
+class SgGridMetrics(ctypes.Structure):
+    """Mirror of the C ``SgGridMetrics``."""
+
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("node_types", ctypes.c_uint32),
+        ("n_nodes", ctypes.c_uint64),
+        ("n_interior", ctypes.c_uint64),
+        ("n_irregular_interior", ctypes.c_uint64),
+        ("n_members", ctypes.c_uint64),
+        ("n_triangles", ctypes.c_uint64),
+        ("member_length_types", ctypes.c_uint64),
+        ("member_total_length", ctypes.c_double),
+        ("member_mean", ctypes.c_double),
+        ("member_std", ctypes.c_double),
+        ("member_cov", ctypes.c_double),
+        ("member_min", ctypes.c_double),
+        ("member_max", ctypes.c_double),
+        ("shape_mean", ctypes.c_double),
+        ("shape_min", ctypes.c_double),
+        ("min_angle_deg", ctypes.c_double),
+        ("max_angle_deg", ctypes.c_double),
+        ("kink_mean_deg", ctypes.c_double),
+        ("kink_max_deg", ctypes.c_double),
+        ("max_node_distance", ctypes.c_double),
+        ("boundary_hausdorff", ctypes.c_double),
+        ("area", ctypes.c_double),
+    ]
+
+
+class SgStructureParams(ctypes.Structure):
+    """Mirror of the C ``SgStructureParams`` (section dims mm, everything else SI, support points model units)."""
+
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("section_kind", ctypes.c_int32),
+        ("section_dims", ctypes.c_double * 4),
+        ("section_properties", ctypes.c_double * 6),
+        ("youngs_modulus", ctypes.c_double),
+        ("poisson_ratio", ctypes.c_double),
+        ("shear_modulus", ctypes.c_double),
+        ("density", ctypes.c_double),
+        ("strength", ctypes.c_double),
+        ("load_kn_m2", ctypes.c_double),
+        ("plan_load", ctypes.c_int32),
+        ("self_weight", ctypes.c_int32),
+        ("model_unit_m", ctypes.c_double),
+        ("support_fixed", ctypes.c_int32),
+        ("support_auto_count", ctypes.c_uint32),
+        ("support_points", ctypes.POINTER(ctypes.c_double)),
+        ("n_support_points", ctypes.c_size_t),
+        ("support_tolerance", ctypes.c_double),
+        ("buckling_modes", ctypes.c_uint32),
+        ("buckling_subdivisions", ctypes.c_uint32),
+        ("kg_torsion_polar", ctypes.c_int32),
+    ]
+
+
+class SgFrameResult(ctypes.Structure):
+    """Mirror of the C ``SgFrameResult``."""
+
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("buckling_status", ctypes.c_int32),
+        ("strain_energy_j", ctypes.c_double),
+        ("element_energy_j", ctypes.c_double),
+        ("equilibrium_residual", ctypes.c_double),
+        ("max_displacement_m", ctypes.c_double),
+        ("mass_kg", ctypes.c_double),
+        ("max_stress_pa", ctypes.c_double),
+        ("max_utilisation", ctypes.c_double),
+        ("first_buckling_factor", ctypes.c_double),
+        ("n_nodes", ctypes.c_uint64),
+        ("n_members", ctypes.c_uint64),
+        ("n_free_dofs", ctypes.c_uint64),
+        ("n_buckling_factors", ctypes.c_uint64),
+        ("max_displacement_node", ctypes.c_uint32),
+        ("max_utilisation_member", ctypes.c_uint32),
+    ]
+
+
+_size_p = _native.c_size_p
+_native.register("sg_grid_free", None, [_grid_p])
+_native.register("sg_grid_nodes", ctypes.c_int32, [_grid_p, _native.c_double_p, ctypes.c_size_t, _size_p])
+_native.register("sg_grid_triangles", ctypes.c_int32, [_grid_p, _native.c_uint32_p, ctypes.c_size_t, _size_p])
+_native.register("sg_grid_members", ctypes.c_int32, [_grid_p, _native.c_uint32_p, ctypes.c_size_t, _size_p])
+_native.register(
+    "sg_grid_node_flags", ctypes.c_int32, [_grid_p, ctypes.POINTER(ctypes.c_uint8), ctypes.c_size_t, _size_p]
+)
+_native.register("sg_grid_valences", ctypes.c_int32, [_grid_p, _native.c_uint32_p, ctypes.c_size_t, _size_p])
+_native.register("sg_grid_metrics_default", SgGridMetrics, [])
+_native.register("sg_grid_metrics", ctypes.c_int32, [_grid_p, ctypes.POINTER(SgGridMetrics)])
+_native.register("sg_grid_report_json", ctypes.c_int32, [_grid_p, ctypes.c_char_p, ctypes.c_size_t, _size_p])
+_native.register("sg_structure_params_default", SgStructureParams, [])
+_native.register("sg_frame_result_default", SgFrameResult, [])
+_native.register(
+    "sg_grid_analyze",
+    ctypes.c_int32,
+    [_grid_p, ctypes.POINTER(SgStructureParams), ctypes.POINTER(SgFrameResult), ctypes.c_void_p],
+)
+
+
+def _plain(s: ctypes.Structure, cls):
+    """The dataclass ``cls`` filled from the same-named fields of the C struct ``s``."""
+    return cls(**{f.name: getattr(s, f.name) for f in fields(cls)})
+
+
+@dataclass(frozen=True)
+class GridMetrics:
+    """Headline metrics of a grid (``SgGridMetrics``); lengths in model units, angles in degrees."""
+
+    node_types: int
+    n_nodes: int
+    n_interior: int
+    n_irregular_interior: int
+    n_members: int
+    n_triangles: int
+    member_length_types: int
+    member_total_length: float
+    member_mean: float
+    member_std: float
+    member_cov: float
+    member_min: float
+    member_max: float
+    shape_mean: float
+    shape_min: float
+    min_angle_deg: float
+    max_angle_deg: float
+    kink_mean_deg: float
+    kink_max_deg: float
+    max_node_distance: float
+    boundary_hausdorff: float
+    area: float
+
+
+@dataclass(frozen=True)
+class FrameResult:
+    """Summary of a space-frame analysis (``SgFrameResult``): energies J, displacement m, mass kg, stress Pa."""
+
+    buckling_status: int
+    strain_energy_j: float
+    element_energy_j: float
+    equilibrium_residual: float
+    max_displacement_m: float
+    mass_kg: float
+    max_stress_pa: float
+    max_utilisation: float
+    first_buckling_factor: float
+    n_nodes: int
+    n_members: int
+    n_free_dofs: int
+    n_buckling_factors: int
+    max_displacement_node: int
+    max_utilisation_member: int
+
+
+def _count_copy(fn_name: str, grid, width: int, dtype, ctype):
+    """``(n, width)`` array from a count-then-copy ``sg_grid_*`` accessor whose count is in rows."""
+    fn = getattr(_native.lib(), fn_name)
+
+    def fill(buffers, counts):
+        if buffers is None:
+            return fn(grid, None, 0, ctypes.byref(counts[0]))
+        a = buffers[0]
+        return fn(grid, a.ctypes.data_as(ctypes.POINTER(ctype)), a.size, ctypes.byref(counts[0]))
+
+    (a,), _ = _native.count_then_copy(fill, 1, lambda n: (np.zeros((n, width) if width > 1 else n, dtype=dtype),))
+    return a
+
+
+def structure_params(**structure) -> tuple:
+    """An ``SgStructureParams`` from the library defaults with ``structure``'s keywords (the C field names)
+    applied; ``support_points`` is an ``(n, 3)`` array in model units. Returns ``(params, keep_alive)``.
+
+    Raises TypeError for an unknown keyword, ValueError for a wrongly sized array.
+    """
+    params = _native.checked_default("sg_structure_params_default", SgStructureParams)
+    keep = None
+    names = {f[0] for f in SgStructureParams._fields_} - {"struct_size", "support_points", "n_support_points"}
+    for key, value in structure.items():
+        if key == "support_points":
+            pts = np.ascontiguousarray(np.asarray(value, dtype=np.float64).reshape(-1, 3))
+            keep = pts
+            params.support_points = pts.ctypes.data_as(_native.c_double_p)
+            params.n_support_points = pts.shape[0]
+        elif key in ("section_dims", "section_properties"):
+            target = getattr(params, key)
+            values = [float(v) for v in value]
+            if len(values) != len(target):
+                raise ValueError(f"{key} needs {len(target)} values, got {len(values)}")
+            for i, v in enumerate(values):
+                target[i] = v
+        elif key in names:
+            setattr(params, key, value)
+        else:
+            raise TypeError(f"unknown structure parameter {key!r}; known: {sorted(names | {'support_points'})}")
+    return params, keep
+
+
+class Grid(_native.Handle):
+    """A triangular gridshell (``SgGrid*``): nodes in model units, members, triangles and its metrics."""
+
+    _free_function = "sg_grid_free"
+
+    @property
+    def nodes(self):
+        """Node positions, ``(n, 3)`` float64, model units."""
+        return _count_copy("sg_grid_nodes", self, 3, np.float64, ctypes.c_double)
+
+    @property
+    def triangles(self):
+        """Triangles as node indices, ``(m, 3)`` uint32."""
+        return _count_copy("sg_grid_triangles", self, 3, np.uint32, ctypes.c_uint32)
+
+    @property
+    def members(self):
+        """Members as node index pairs ``a < b``, sorted, ``(k, 2)`` uint32."""
+        return _count_copy("sg_grid_members", self, 2, np.uint32, ctypes.c_uint32)
+
+    @property
+    def node_flags(self):
+        """Per-node flags ``(n,)`` uint8: 0 interior, 1 boundary, 2 outline corner."""
+        return _count_copy("sg_grid_node_flags", self, 1, np.uint8, ctypes.c_uint8)
+
+    @property
+    def valences(self):
+        """Members at each node, ``(n,)`` uint32."""
+        return _count_copy("sg_grid_valences", self, 1, np.uint32, ctypes.c_uint32)
+
+    @property
+    def metrics(self) -> GridMetrics:
+        """The headline metrics (``sg_grid_metrics``)."""
+        m = _native.checked_default("sg_grid_metrics_default", SgGridMetrics)
+        _native.call("sg_grid_metrics", self, ctypes.byref(m))
+        return _plain(m, GridMetrics)
+
+    def report(self) -> dict:
+        """The full report (lattice, smoothing, metrics) parsed from ``sg_grid_report_json``."""
+        return json.loads(_native.copy_string("sg_grid_report_json", self))
+
+    def analyze(self, **structure) -> FrameResult:
+        """Analyses the grid as a rigid-jointed space frame (``sg_grid_analyze``; the grid's own model unit is used).
+
+        Keywords are ``SgStructureParams`` field names (``section_kind``, ``section_dims``, ``load_kn_m2``,
+        ``support_fixed``, ``support_points``, ``buckling_modes``, ...); the rest keep the library defaults.
+        Raises ShellgridError (mechanism, supports off the grid, bad section or material).
+        """
+        params, _keep_alive = structure_params(**structure)  # support points live until the call returns
+        result = _native.checked_default("sg_frame_result_default", SgFrameResult)
+        _native.call("sg_grid_analyze", self, ctypes.byref(params), ctypes.byref(result), None)
+        return _plain(result, FrameResult)

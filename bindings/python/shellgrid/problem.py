@@ -1,0 +1,352 @@
+"""The gene interface (``SgProblem``) and the optimiser (``sg_optimize`` -> ``SgFront``).
+
+    >>> p = shellgrid.Problem.from_file("examples/case_study.json")
+    >>> objectives, constraints = p.evaluate([1900, 15, 0.1, -0.2])
+
+Callbacks: a Python ``progress`` callable is wrapped in a ``ctypes.CFUNCTYPE`` trampoline. An exception
+raised inside it never crosses into C: the trampoline records it, asks the library to cancel, and the
+exception is re-raised once the C call has returned.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+from dataclasses import dataclass
+from typing import Callable, Optional
+
+from . import _native
+from .grid import Grid, require_numpy
+
+try:
+    import numpy as np
+except ImportError:  # the mesh functions work without numpy; problems need it (checked in Problem.__init__)
+    np = None
+
+SG_ERR_CANCELLED = 12
+SG_GENE_REAL, SG_GENE_INTEGER, SG_GENE_CHOICE = 0, 1, 2
+SG_NAMES_GENES, SG_NAMES_OBJECTIVES, SG_NAMES_CONSTRAINTS = 0, 1, 2
+SG_VALUES_GENES, SG_VALUES_OBJECTIVES, SG_VALUES_CONSTRAINTS, SG_VALUES_GENERATION = 0, 1, 2, 3
+_KIND_NAMES = {SG_GENE_REAL: "real", SG_GENE_INTEGER: "integer", SG_GENE_CHOICE: "choice"}
+
+
+class SgGeneInfo(ctypes.Structure):
+    """Mirror of the C ``SgGeneInfo``."""
+
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("kind", ctypes.c_int32),
+        ("n_choices", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("min", ctypes.c_double),
+        ("max", ctypes.c_double),
+        ("step", ctypes.c_double),
+    ]
+
+
+class SgOptimizeParams(ctypes.Structure):
+    """Mirror of the C ``SgOptimizeParams``."""
+
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("population", ctypes.c_uint64),
+        ("generations", ctypes.c_uint64),
+        ("max_evaluations", ctypes.c_uint64),
+        ("seed", ctypes.c_uint64),
+        ("time_limit_s", ctypes.c_double),
+    ]
+
+
+class SgFrontInfo(ctypes.Structure):
+    """Mirror of the C ``SgFrontInfo``."""
+
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("n_front", ctypes.c_uint64),
+        ("n_history", ctypes.c_uint64),
+        ("n_genes", ctypes.c_uint64),
+        ("n_objectives", ctypes.c_uint64),
+        ("n_constraints", ctypes.c_uint64),
+        ("n_generations", ctypes.c_uint64),
+        ("hypervolume", ctypes.c_double),
+        ("seconds", ctypes.c_double),
+    ]
+
+
+BatchProgress = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_size_t)
+OptimizeProgress = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_double)
+
+_vp, _dp, _sp = ctypes.c_void_p, _native.c_double_p, _native.c_size_p
+_native.register("sg_problem_new_json", ctypes.c_int32, [ctypes.c_char_p, ctypes.c_char_p, ctypes.POINTER(_vp)])
+_native.register("sg_problem_free", None, [_vp])
+_native.register("sg_problem_counts", ctypes.c_int32, [_vp, _sp, _sp, _sp])
+_native.register("sg_gene_info_default", SgGeneInfo, [])
+_native.register("sg_problem_gene_info", ctypes.c_int32, [_vp, ctypes.c_size_t, ctypes.POINTER(SgGeneInfo)])
+_native.register(
+    "sg_problem_name", ctypes.c_int32, [_vp, ctypes.c_int32, ctypes.c_size_t, ctypes.c_char_p, ctypes.c_size_t, _sp]
+)
+_native.register(
+    "sg_problem_evaluate", ctypes.c_int32, [_vp, _dp, ctypes.c_size_t, _dp, ctypes.c_size_t, _dp, ctypes.c_size_t]
+)
+_native.register(
+    "sg_problem_evaluate_batch",
+    ctypes.c_int32,
+    [_vp, _dp, ctypes.c_size_t, ctypes.c_size_t, _dp, _dp, ctypes.POINTER(ctypes.c_int32), BatchProgress, _vp],
+)
+_native.register("sg_problem_decode", ctypes.c_int32, [_vp, _dp, ctypes.c_size_t, ctypes.POINTER(_vp)])
+_native.register("sg_optimize_params_default", SgOptimizeParams, [])
+_native.register(
+    "sg_optimize", ctypes.c_int32, [_vp, ctypes.POINTER(SgOptimizeParams), OptimizeProgress, _vp, ctypes.POINTER(_vp)]
+)
+_native.register("sg_front_free", None, [_vp])
+_native.register("sg_front_info_default", SgFrontInfo, [])
+_native.register("sg_front_info", ctypes.c_int32, [_vp, ctypes.POINTER(SgFrontInfo)])
+_native.register("sg_front_values", ctypes.c_int32, [_vp, ctypes.c_int32, ctypes.c_int32, _dp, ctypes.c_size_t, _sp])
+
+
+@dataclass(frozen=True)
+class Gene:
+    """One gene's slider: ``kind`` is ``"real"``, ``"integer"`` or ``"choice"`` (values 0 .. n_choices - 1);
+    ``step`` 0 means continuous."""
+
+    name: str
+    kind: str
+    min: float
+    max: float
+    step: float
+    n_choices: int
+
+
+@dataclass(frozen=True)
+class FrontInfo:
+    """Sizes and headline figures of an optimisation run (``SgFrontInfo``); ``hypervolume`` NaN when not computed."""
+
+    n_front: int
+    n_history: int
+    n_genes: int
+    n_objectives: int
+    n_constraints: int
+    n_generations: int
+    hypervolume: float
+    seconds: float
+
+
+class _Callback:
+    """Wraps a Python progress callable for C: returns 1 (cancel) when it returns truthy or raises; the
+    exception is kept in :attr:`error` for :meth:`reraise` after the C call."""
+
+    def __init__(self, prototype, progress: Optional[Callable]):
+        self.error: Optional[BaseException] = None
+        self.progress = progress
+        self.c_function = prototype(self._trampoline) if progress is not None else prototype()
+
+    def _trampoline(self, _user, *args) -> int:
+        if self.error is not None:
+            return 1
+        try:
+            return 1 if self.progress(*args) else 0
+        except BaseException as e:  # noqa: BLE001 - nothing may unwind into C; re-raised by reraise()
+            self.error = e
+            return 1
+
+    def reraise(self) -> None:
+        if self.error is not None:
+            raise self.error
+
+
+def _genes_in(genes) -> np.ndarray:
+    a = np.ascontiguousarray(np.asarray(genes, dtype=np.float64))
+    if a.ndim != 1:
+        raise ValueError(f"genes must be one-dimensional, got shape {a.shape}")
+    return a
+
+
+def _dptr(a: np.ndarray):
+    return a.ctypes.data_as(_dp) if a.size else None
+
+
+class Problem(_native.Handle):
+    """A design problem (``SgProblem*``): a prepared surface, genes, objectives and constraints.
+
+    Immutable and thread-safe: :meth:`evaluate` may run from several threads at once.
+    """
+
+    _free_function = "sg_problem_free"
+
+    def __init__(self, pointer):
+        super().__init__(pointer)
+        require_numpy("Problem")
+        counts = [ctypes.c_size_t() for _ in range(3)]
+        _native.call("sg_problem_counts", self, *[ctypes.byref(c) for c in counts])
+        self.n_genes, self.n_objectives, self.n_constraints = (c.value for c in counts)
+        self.genes = [self._gene(i) for i in range(self.n_genes)]
+        self.objectives = [self._name(SG_NAMES_OBJECTIVES, i) for i in range(self.n_objectives)]
+        self.constraints = [self._name(SG_NAMES_CONSTRAINTS, i) for i in range(self.n_constraints)]
+
+    @classmethod
+    def from_json(cls, text: str, base_dir: Optional[str] = None) -> "Problem":
+        """A problem from its JSON configuration (see ``shellgrid genes``); file surfaces are resolved against
+        ``base_dir`` (None = the current directory). Raises ShellgridError (SG_ERR_PARSE names the JSON path,
+        SG_ERR_INVALID_PROBLEM, SG_ERR_UNKNOWN_NAME, surface errors)."""
+        out = _vp()
+        base = None if base_dir is None else _native.c_string(os.fspath(base_dir), "base_dir")
+        _native.call("sg_problem_new_json", _native.c_string(text, "text"), base, ctypes.byref(out))
+        return cls(out)
+
+    @classmethod
+    def from_file(cls, path) -> "Problem":
+        """A problem from a JSON file; relative surface files are resolved against the file's folder."""
+        path = os.fspath(path)
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        return cls.from_json(text, os.path.dirname(os.path.abspath(path)))
+
+    def _name(self, which: int, index: int) -> str:
+        return _native.copy_string("sg_problem_name", self, which, index)
+
+    def _gene(self, index: int) -> Gene:
+        info = _native.checked_default("sg_gene_info_default", SgGeneInfo)
+        _native.call("sg_problem_gene_info", self, index, ctypes.byref(info))
+        return Gene(
+            name=self._name(SG_NAMES_GENES, index),
+            kind=_KIND_NAMES.get(info.kind, str(info.kind)),
+            min=info.min,
+            max=info.max,
+            step=info.step,
+            n_choices=info.n_choices,
+        )
+
+    def evaluate(self, genes) -> tuple:
+        """Evaluates one gene vector strictly: returns ``(objectives, constraints)`` float64 arrays (``g <= 0``
+        feasible). Raises ShellgridError: SG_ERR_GENE_COUNT, SG_ERR_NON_FINITE, SG_ERR_GENE_OUT_OF_RANGE, or the
+        stage's code when the design cannot be generated or analysed."""
+        g = _genes_in(genes)
+        obj = np.zeros(self.n_objectives)
+        con = np.zeros(self.n_constraints)
+        _native.call("sg_problem_evaluate", self, _dptr(g), g.size, _dptr(obj), obj.size, _dptr(con), con.size)
+        return obj, con
+
+    def evaluate_batch(self, rows, progress: Optional[Callable[[int, int], object]] = None) -> tuple:
+        """Evaluates ``rows`` (``(n, n_genes)``) in parallel; returns ``(objectives (n, m), constraints (n, k),
+        status (n,) int32)``. Failed rows have NaN values and their error code in ``status``; results equal
+        :meth:`evaluate` row by row, bit for bit.
+
+        ``progress(done, total)`` runs on the calling thread after each chunk; a truthy return cancels the batch
+        (ShellgridError SG_ERR_CANCELLED, remaining rows get status SG_ERR_CANCELLED); an exception inside it
+        cancels too and is re-raised here.
+        """
+        a = np.ascontiguousarray(np.asarray(rows, dtype=np.float64))
+        if a.ndim == 1 and a.size == 0:
+            a = a.reshape(0, self.n_genes)
+        if a.ndim != 2:
+            raise ValueError(f"rows must have shape (n, {self.n_genes}), got {a.shape}")
+        n, width = a.shape
+        obj = np.zeros((n, self.n_objectives))
+        con = np.zeros((n, self.n_constraints))
+        status = np.zeros(n, dtype=np.int32)
+        callback = _Callback(BatchProgress, progress)
+        rc = _native.lib().sg_problem_evaluate_batch(
+            self, _dptr(a), n, width, _dptr(obj), _dptr(con),
+            status.ctypes.data_as(ctypes.POINTER(ctypes.c_int32)) if n else None, callback.c_function, None,
+        )
+        callback.reraise()
+        _native.check(rc)
+        return obj, con, status
+
+    def decode(self, genes) -> Grid:
+        """Builds the design of a gene vector (checked strictly) as a :class:`Grid`."""
+        g = _genes_in(genes)
+        out = _vp()
+        _native.call("sg_problem_decode", self, _dptr(g), g.size, ctypes.byref(out))
+        return Grid(out)
+
+    def optimize(
+        self,
+        population: int = 100,
+        generations: int = 100,
+        seed: int = 1,
+        max_evaluations: int = 0,
+        time_limit_s: float = 0.0,
+        progress: Optional[Callable[[int, int, float], object]] = None,
+    ) -> "Front":
+        """Runs NSGA-II (``sg_optimize``); 0 for ``max_evaluations`` / ``time_limit_s`` means no limit.
+
+        ``progress(generation, evaluations, hypervolume)`` runs after each generation; a truthy return stops the
+        run after that generation (the run so far is returned); an exception inside it stops the run and is
+        re-raised here. Deterministic for a given seed, whatever the thread count.
+        """
+        params = _native.checked_default("sg_optimize_params_default", SgOptimizeParams)
+        for name, value in (("population", population), ("generations", generations), ("seed", seed),
+                            ("max_evaluations", max_evaluations)):
+            if int(value) < 0:
+                raise ValueError(f"{name} must be >= 0, got {value}")
+            setattr(params, name, int(value))
+        params.time_limit_s = float(time_limit_s)
+        callback = _Callback(OptimizeProgress, progress)
+        out = _vp()
+        rc = _native.lib().sg_optimize(self, ctypes.byref(params), callback.c_function, None, ctypes.byref(out))
+        front = Front(out) if rc == _native.SG_OK else None
+        callback.reraise()  # frees the front (garbage) if the callback raised
+        _native.check(rc)
+        return front
+
+
+class Front(_native.Handle):
+    """The result of :meth:`Problem.optimize` (``SgFront*``): the Pareto front and every evaluation in order."""
+
+    _free_function = "sg_front_free"
+
+    @property
+    def info(self) -> FrontInfo:
+        """Sizes, generations run, final hypervolume and seconds."""
+        s = _native.checked_default("sg_front_info_default", SgFrontInfo)
+        _native.call("sg_front_info", self, ctypes.byref(s))
+        return FrontInfo(**{f[0]: getattr(s, f[0]) for f in SgFrontInfo._fields_ if f[0] not in ("struct_size",
+                                                                                                   "reserved")})
+
+    def _table(self, history: bool, table: int, width: int) -> np.ndarray:
+        fn = _native.lib().sg_front_values
+
+        def fill(buffers, counts):
+            if buffers is None:
+                return fn(self, int(history), table, None, 0, ctypes.byref(counts[0]))
+            return fn(self, int(history), table, _dptr(buffers[0]), buffers[0].size, ctypes.byref(counts[0]))
+
+        (a,), (n,) = _native.count_then_copy(fill, 1, lambda n: (np.zeros(n),))
+        return a.reshape(n // width, width) if width else a.reshape(0, 0)
+
+    def _widths(self):
+        i = self.info
+        return i.n_genes, i.n_objectives, i.n_constraints
+
+    @property
+    def genes(self) -> np.ndarray:
+        """Genes of the front's designs, ``(n_front, n_genes)``."""
+        return self._table(False, SG_VALUES_GENES, self._widths()[0])
+
+    @property
+    def objectives(self) -> np.ndarray:
+        """Objectives of the front's designs, ``(n_front, n_objectives)``."""
+        return self._table(False, SG_VALUES_OBJECTIVES, self._widths()[1])
+
+    @property
+    def constraints(self) -> np.ndarray:
+        """Constraints of the front's designs, ``(n_front, n_constraints)``."""
+        return self._table(False, SG_VALUES_CONSTRAINTS, self._widths()[2])
+
+    @property
+    def generation(self) -> np.ndarray:
+        """The generation each front design was found in, ``(n_front,)`` float64."""
+        return self._table(False, SG_VALUES_GENERATION, 1)[:, 0]
+
+    def history(self) -> dict:
+        """Every evaluation in order: ``{"genes", "objectives", "constraints", "generation"}`` arrays."""
+        g, o, c = self._widths()
+        return {
+            "genes": self._table(True, SG_VALUES_GENES, g),
+            "objectives": self._table(True, SG_VALUES_OBJECTIVES, o),
+            "constraints": self._table(True, SG_VALUES_CONSTRAINTS, c),
+            "generation": self._table(True, SG_VALUES_GENERATION, 1)[:, 0],
+        }

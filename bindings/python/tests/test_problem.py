@@ -1,0 +1,332 @@
+"""The gene interface, grids and the optimiser through the binding: every function, its error paths,
+callbacks (cancel, exceptions), threads, and the case study."""
+
+import ctypes
+import json
+import threading
+
+import numpy as np
+import pytest
+
+import shellgrid
+from shellgrid import Problem, ShellgridError, problem as problem_module
+
+CASE = [1900.0, 15.0, 0.1, -0.2]
+
+
+@pytest.fixture(scope="module")
+def case(repo_root):
+    with Problem.from_file(repo_root / "examples" / "case_study.json") as p:
+        yield p
+
+
+def rows(n, seed=3):
+    """``n`` in-range gene rows of the case study (length, angle, dx, dy)."""
+    rng = np.random.default_rng(seed)
+    return np.column_stack([rng.uniform(1800, 2000, n), rng.uniform(0, 60, n), rng.uniform(-1, 1, n),
+                            rng.uniform(-1, 1, n)])
+
+
+def test_genes_objectives_constraints(case):
+    assert [g.name for g in case.genes] == ["length", "angle", "dx", "dy"]
+    length = case.genes[0]
+    assert (length.kind, length.min, length.max, length.step, length.n_choices) == ("real", 1800.0, 2000.0, 1.0, 0)
+    assert case.genes[2].step == 0.001
+    assert case.objectives == ["length_cov", "strain_energy_j"]
+    assert case.constraints == ["g_valid_grid"]
+    assert (case.n_genes, case.n_objectives, case.n_constraints) == (4, 2, 1)
+
+
+def test_case_study_design(case):
+    obj, con = case.evaluate(CASE)
+    assert obj.dtype == np.float64 and obj.shape == (2,) and con.shape == (1,)
+    assert 0.0 < obj[0] < 0.2 and obj[1] > 0.0
+    assert con[0] <= 0.0
+    with case.decode(CASE) as grid:
+        # the length_cov objective is the grid's coefficient of variation of member lengths
+        assert grid.metrics.member_cov == obj[0]
+
+
+def test_evaluate_is_deterministic(case):
+    a = case.evaluate(CASE)
+    b = case.evaluate(list(CASE))
+    assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes()
+
+
+@pytest.mark.parametrize("genes, name", [
+    ([1900.0, 15.0, 0.1], "SG_ERR_GENE_COUNT"),
+    ([1900.0, 15.0, 0.1, -0.2, 0.0], "SG_ERR_GENE_COUNT"),
+    ([], "SG_ERR_GENE_COUNT"),
+    ([1900.0, float("nan"), 0.1, -0.2], "SG_ERR_NON_FINITE"),
+    ([1700.0, 15.0, 0.1, -0.2], "SG_ERR_GENE_OUT_OF_RANGE"),
+    ([1900.0, 15.0, 1.5, -0.2], "SG_ERR_GENE_OUT_OF_RANGE"),
+])
+def test_bad_genes_raise(case, genes, name):
+    with pytest.raises(ShellgridError) as e:
+        case.evaluate(genes)
+    assert e.value.name == name and e.value.message
+    with pytest.raises(ShellgridError) as e:
+        case.decode(genes)
+    assert e.value.name == name
+
+
+def test_genes_must_be_a_vector(case):
+    with pytest.raises(ValueError, match="one-dimensional"):
+        case.evaluate([CASE])
+
+
+def test_batch_equals_single_evaluations_bit_for_bit(case):
+    x = rows(6)
+    obj, con, status = case.evaluate_batch(x)
+    assert obj.shape == (6, 2) and con.shape == (6, 1) and status.dtype == np.int32
+    assert status.tolist() == [0] * 6
+    for i in range(6):
+        o, c = case.evaluate(x[i])
+        assert o.tobytes() == obj[i].tobytes() and c.tobytes() == con[i].tobytes()
+
+
+def test_batch_reports_bad_rows_per_row(case):
+    x = rows(3)
+    x[1, 1] = np.nan
+    x[2, 0] = 5000.0
+    obj, con, status = case.evaluate_batch(x)
+    assert status[0] == 0
+    assert shellgrid.status_name(int(status[1])) == "SG_ERR_NON_FINITE"
+    assert shellgrid.status_name(int(status[2])) == "SG_ERR_GENE_OUT_OF_RANGE"
+    assert np.isnan(obj[1:]).all() and np.isnan(con[1:]).all()
+    assert np.isfinite(obj[0]).all()
+
+
+def test_batch_shapes(case):
+    obj, con, status = case.evaluate_batch(np.zeros((0, 4)))
+    assert obj.shape == (0, 2) and con.shape == (0, 1) and status.shape == (0,)
+    with pytest.raises(ValueError, match="shape"):
+        case.evaluate_batch(np.zeros(4))
+    _, _, status = case.evaluate_batch(np.full((2, 3), 1900.0))  # wrong width: every row is a gene-count error
+    assert [shellgrid.status_name(int(s)) for s in status] == ["SG_ERR_GENE_COUNT"] * 2
+
+
+def test_batch_progress_reaches_total(case):
+    calls = []
+    case.evaluate_batch(rows(5), progress=lambda done, total: calls.append((done, total)))
+    assert calls and calls[-1] == (5, 5)
+    assert [d for d, _ in calls] == sorted(d for d, _ in calls)
+
+
+def test_batch_cancel_from_the_callback(case):
+    n = 4 * 4 * 8 + 1  # more rows than one chunk (4 per thread) on any machine up to 8 threads
+    calls = []
+
+    def cancel(done, total):
+        calls.append(done)
+        return True
+
+    with pytest.raises(ShellgridError) as e:
+        case.evaluate_batch(rows(n), progress=cancel)
+    assert e.value.name == "SG_ERR_CANCELLED"
+    assert len(calls) == 1
+
+
+class Boom(Exception):
+    pass
+
+
+def test_exception_in_batch_callback_cancels_and_is_reraised(case):
+    calls = []
+
+    def explode(done, total):
+        calls.append(done)
+        raise Boom("from the callback")
+
+    with pytest.raises(Boom, match="from the callback"):
+        case.evaluate_batch(rows(4 * 4 * 8 + 1), progress=explode)
+    assert len(calls) == 1
+    # the problem is still usable afterwards, and the thread's error state is clean
+    assert case.evaluate(CASE)[0][0] > 0
+
+
+def test_evaluate_from_several_threads(case):
+    x = rows(8, seed=11)
+    expected = [case.evaluate(r)[0].tobytes() for r in x]
+    got = [None] * 8
+    errors = []
+
+    def work(i):
+        try:
+            for _ in range(2):
+                got[i] = case.evaluate(x[i])[0].tobytes()
+        except Exception as e:  # pragma: no cover - reported below
+            errors.append(e)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors and got == expected
+
+
+def test_error_messages_are_per_thread(case):
+    """A failure on one thread does not change another thread's message."""
+    messages = {}
+
+    def fail(key, genes):
+        try:
+            case.evaluate(genes)
+        except ShellgridError as e:
+            messages[key] = e.name
+
+    ts = [threading.Thread(target=fail, args=("count", [1.0])),
+          threading.Thread(target=fail, args=("range", [0.0, 0.0, 0.0, 0.0]))]
+    for t in ts:
+        t.start()
+    for t in ts:
+        t.join()
+    assert messages == {"count": "SG_ERR_GENE_COUNT", "range": "SG_ERR_GENE_OUT_OF_RANGE"}
+
+
+def test_grid_accessors(case):
+    with case.decode(CASE) as g:
+        nodes, tri, members, flags, val = g.nodes, g.triangles, g.members, g.node_flags, g.valences
+        m = g.metrics
+        assert nodes.shape == (m.n_nodes, 3) and nodes.dtype == np.float64
+        assert tri.shape == (m.n_triangles, 3) and tri.dtype == np.uint32 and tri.max() < m.n_nodes
+        assert members.shape == (m.n_members, 2) and (members[:, 0] < members[:, 1]).all()
+        assert members.tolist() == sorted(members.tolist())
+        # members are the unique edges of the triangles; valence = members per node
+        edges = {tuple(sorted((int(t[i]), int(t[(i + 1) % 3])))) for t in tri for i in range(3)}
+        assert edges == {tuple(map(int, e)) for e in members}
+        assert (val == np.bincount(members.ravel(), minlength=len(nodes))).all()
+        assert flags.shape == (m.n_nodes,) and set(np.unique(flags)) <= {0, 1, 2}
+        assert (flags == 0).sum() == m.n_interior
+        assert m.member_min <= m.member_mean <= m.member_max
+        lengths = np.linalg.norm(nodes[members[:, 0]] - nodes[members[:, 1]], axis=1)
+        assert abs(lengths.sum() - m.member_total_length) <= 1e-9 * m.member_total_length
+        report = g.report()
+        assert set(report) >= {"lattice", "smooth", "metrics"}
+        json.dumps(report)
+
+
+def test_grid_analysis(case):
+    with case.decode(CASE) as g:
+        r = g.analyze(section_dims=[250, 120, 6, 8], load_kn_m2=1.0)
+        assert r.n_nodes == g.metrics.n_nodes and r.n_members == g.metrics.n_members
+        assert r.strain_energy_j > 0 and r.max_displacement_m > 0 and r.mass_kg > 0
+        # energy = work: the strain energy from the element forces equals the load's work
+        assert abs(r.element_energy_j - r.strain_energy_j) <= 1e-8 * r.strain_energy_j
+        assert r.equilibrium_residual < 1e-8
+        doubled = g.analyze(load_kn_m2=2.0)
+        assert doubled.strain_energy_j == pytest.approx(4 * r.strain_energy_j, rel=1e-9)  # linear: U ~ load^2
+        boundary = g.nodes[g.node_flags != 0]
+        supports = boundary[:: max(1, len(boundary) // 6)]
+        assert g.analyze(support_points=supports).strain_energy_j > 0
+        with pytest.raises(ShellgridError) as e:
+            g.analyze(support_points=boundary[:1])  # one hinge: a mechanism
+        assert e.value.status != 0
+        with pytest.raises(TypeError, match="unknown structure parameter"):
+            g.analyze(laod_kn_m2=1.0)
+        with pytest.raises(ValueError, match="section_dims needs 4"):
+            g.analyze(section_dims=[1, 2])
+        with pytest.raises(ShellgridError):
+            g.analyze(youngs_modulus=-1.0)
+
+
+def test_grid_outlives_its_problem(repo_root):
+    p = Problem.from_file(repo_root / "examples" / "case_study.json")
+    g = p.decode(CASE)
+    p.close()
+    assert g.metrics.n_nodes == len(g.nodes)
+    g.close()
+    with pytest.raises(ctypes.ArgumentError, match="Grid is closed"):
+        g.nodes
+
+
+def test_bad_configurations():
+    with pytest.raises(ShellgridError) as e:
+        Problem.from_json('{"surface": 3}')
+    assert e.value.name == "SG_ERR_PARSE" and "surface" in e.value.message
+    with pytest.raises(ShellgridError) as e:
+        Problem.from_json('{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 0, "max": 60}],'
+                          ' "objectives": ["neg_buckling_factor"]}')
+    assert e.value.name == "SG_ERR_INVALID_PROBLEM"
+    with pytest.raises(ShellgridError):
+        Problem.from_json("not json")
+    with pytest.raises(ValueError, match="NUL"):
+        Problem.from_json('{"a\0": 1}')
+    with pytest.raises(TypeError):
+        Problem.from_json(b"{}")
+    with pytest.raises(FileNotFoundError):
+        Problem.from_file("/nonexistent/problem.json")
+
+
+def test_from_json_with_base_dir(repo_root):
+    text = (repo_root / "examples" / "case_study.json").read_text()
+    with Problem.from_json(text, base_dir=repo_root / "examples") as p:
+        assert p.evaluate(CASE)[0].tobytes() == Problem.from_json(text).evaluate(CASE)[0].tobytes()
+
+
+def test_optimize_front_and_history(case):
+    seen = []
+    front = case.optimize(population=8, generations=3, seed=1, progress=lambda g, e, hv: seen.append((g, e)))
+    info = front.info
+    assert (info.n_genes, info.n_objectives, info.n_constraints, info.n_generations) == (4, 2, 1, 3)
+    assert info.n_history == 24 and 1 <= info.n_front <= info.n_history
+    assert [e for _, e in seen] == [8, 16, 24]
+    genes, obj = front.genes, front.objectives
+    assert genes.shape == (info.n_front, 4) and obj.shape == (info.n_front, 2)
+    assert front.constraints.shape == (info.n_front, 1) and front.generation.shape == (info.n_front,)
+    h = front.history()
+    assert h["genes"].shape == (24, 4) and h["generation"].tolist() == [0] * 8 + [1] * 8 + [2] * 8
+    # front designs are mutually non-dominated and re-evaluate to the same objectives, bit for bit
+    for i in range(len(obj)):
+        assert not any((obj[j] <= obj[i]).all() and (obj[j] < obj[i]).any() for j in range(len(obj)))
+        assert case.evaluate(genes[i])[0].tobytes() == obj[i].tobytes()
+    again = case.optimize(population=8, generations=3, seed=1)
+    assert again.genes.tobytes() == genes.tobytes()
+    front.close()
+
+
+def test_optimize_stop_and_exception(case):
+    stopped = case.optimize(population=8, generations=10, seed=2, progress=lambda g, e, hv: e >= 16)
+    assert stopped.info.n_history == 16
+    with pytest.raises(Boom):
+        case.optimize(population=8, generations=10, seed=2, progress=lambda g, e, hv: (_ for _ in ()).throw(Boom()))
+    assert case.optimize(population=8, generations=2, max_evaluations=8).info.n_history <= 16
+
+
+def test_optimize_bad_options(case):
+    with pytest.raises(ShellgridError) as e:
+        case.optimize(population=1, generations=2)
+    assert e.value.name == "SG_ERR_INVALID_ARGUMENT"
+    with pytest.raises(ShellgridError) as e:
+        case.optimize(population=8, generations=2, time_limit_s=float("nan"))
+    assert e.value.name == "SG_ERR_NON_FINITE"
+    with pytest.raises(ValueError):
+        case.optimize(population=-1)
+
+
+def test_callback_prototypes_match_the_header():
+    assert problem_module.BatchProgress._restype_ is ctypes.c_int32
+    assert problem_module.OptimizeProgress._argtypes_[-1] is ctypes.c_double
+
+
+def test_pymoo_adapter(case):
+    pytest.importorskip("pymoo", reason="pymoo is not installed (pip install pymoo)")
+    from pymoo.algorithms.moo.nsga2 import NSGA2
+    from pymoo.optimize import minimize
+
+    from shellgrid.pymoo import DEFAULT_PENALTY, GridshellProblem
+
+    gp = GridshellProblem(case)
+    assert (gp.n_var, gp.n_obj, gp.n_ieq_constr) == (4, 2, 1)
+    assert gp.xl.tolist() == [1800, 0, -1, -1] and gp.xu.tolist() == [2000, 60, 1, 1]
+    x = rows(3)
+    x[1, 2] = np.nan
+    out = gp.evaluate(x, return_as_dictionary=True)
+    assert out["F"][0].tobytes() == case.evaluate(x[0])[0].tobytes()
+    assert (out["F"][1] == DEFAULT_PENALTY).all() and (out["G"][1] > 0).all()
+    assert gp.last_status[1] != 0 and gp.last_status[0] == 0
+    res = minimize(gp, NSGA2(pop_size=8), ("n_gen", 2), seed=1)
+    assert res.F.shape[1] == 2 and np.isfinite(res.F).all()
+    with pytest.raises(TypeError):
+        GridshellProblem("not a problem")
