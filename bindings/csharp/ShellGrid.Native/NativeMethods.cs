@@ -76,5 +76,114 @@ namespace ShellGrid.Native
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern int sg_builtin_surface_supports(
             [In] byte[] name, [Out] double[] xyz, UIntPtr capacity, out UIntPtr n_points);
+
+        // ---- grids ----
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern SgGridParams sg_grid_params_default();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern SgGridMetrics sg_grid_metrics_default();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern void sg_grid_free(IntPtr grid);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_grid_nodes(GridHandle grid, [Out] double[] xyz, UIntPtr capacity, out UIntPtr n_nodes);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_grid_triangles(GridHandle grid, [Out] uint[] tri, UIntPtr capacity, out UIntPtr n_tri);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_grid_members(GridHandle grid, [Out] uint[] pairs, UIntPtr capacity, out UIntPtr n_members);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_grid_node_flags(GridHandle grid, [Out] byte[] flags, UIntPtr capacity, out UIntPtr n_nodes);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_grid_valences(GridHandle grid, [Out] uint[] valences, UIntPtr capacity, out UIntPtr n_nodes);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_grid_metrics(GridHandle grid, ref SgGridMetrics metrics);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_grid_report_json(GridHandle grid, [Out] byte[] buf, UIntPtr capacity, out UIntPtr len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_grid_analyze(
+            GridHandle grid, ref SgStructureParams structure, ref SgFrameResult result, IntPtr out_analysis);
+
+        // ---- frame ----
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern SgStructureParams sg_structure_params_default();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern SgFrameResult sg_frame_result_default();
+
+        // ---- problem / optimize ----
+
+        /// <summary>SgBatchProgress: after each chunk of a batch; non-zero cancels.</summary>
+        [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
+        internal delegate int BatchProgress(IntPtr user, UIntPtr done, UIntPtr total);
+
+        /// <summary>SgOptimizeProgress: after each generation; non-zero stops the run.</summary>
+        [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
+        internal delegate int OptimizeProgress(IntPtr user, UIntPtr generation, UIntPtr evaluations, double hypervolume);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_problem_new_json([In] byte[] json, [In] byte[] base_dir, out ProblemHandle problem);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern void sg_problem_free(IntPtr problem);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_problem_counts(
+            ProblemHandle problem, out UIntPtr n_genes, out UIntPtr n_objectives, out UIntPtr n_constraints);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern SgGeneInfo sg_gene_info_default();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_problem_gene_info(ProblemHandle problem, UIntPtr index, ref SgGeneInfo info);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_problem_name(
+            ProblemHandle problem, int list, UIntPtr index, [Out] byte[] buf, UIntPtr capacity, out UIntPtr len);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_problem_evaluate(
+            ProblemHandle problem, [In] double[] genes, UIntPtr n_genes, [Out] double[] objectives,
+            UIntPtr objectives_capacity, [Out] double[] constraints, UIntPtr constraints_capacity);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_problem_evaluate_batch(
+            ProblemHandle problem, [In] double[] genes, UIntPtr n_rows, UIntPtr n_genes, [Out] double[] objectives,
+            [Out] double[] constraints, [Out] int[] row_status, BatchProgress progress, IntPtr user);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_problem_decode(
+            ProblemHandle problem, [In] double[] genes, UIntPtr n_genes, out GridHandle grid);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern SgOptimizeParams sg_optimize_params_default();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_optimize(
+            ProblemHandle problem, ref SgOptimizeParams parameters, OptimizeProgress progress, IntPtr user,
+            out FrontHandle front);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern void sg_front_free(IntPtr front);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern SgFrontInfo sg_front_info_default();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_front_info(FrontHandle front, ref SgFrontInfo info);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_front_values(
+            FrontHandle front, int history, int table, [Out] double[] buf, UIntPtr capacity, out UIntPtr len);
     }
 }

@@ -61,6 +61,8 @@ namespace ShellGrid
         UnknownName = 10,
         /// <summary>SG_ERR_UTF8</summary>
         Utf8 = 11,
+        /// <summary>SG_ERR_CANCELLED</summary>
+        Cancelled = 12,
         /// <summary>SG_ERR_EMPTY_MESH</summary>
         EmptyMesh = 20,
         /// <summary>SG_ERR_INDEX_OUT_OF_RANGE</summary>
@@ -81,5 +83,13 @@ namespace ShellGrid
         MultipleComponents = 28,
         /// <summary>SG_ERR_UNREFERENCED_VERTEX</summary>
         UnreferencedVertex = 29,
+        /// <summary>SG_ERR_COLLINEAR_SUPPORTS</summary>
+        CollinearSupports = 115,
+        /// <summary>SG_ERR_INVALID_PROBLEM</summary>
+        InvalidProblem = 140,
+        /// <summary>SG_ERR_GENE_COUNT</summary>
+        GeneCount = 141,
+        /// <summary>SG_ERR_GENE_OUT_OF_RANGE</summary>
+        GeneOutOfRange = 142,
     }
 }

@@ -77,6 +77,13 @@ namespace ShellGrid.Tests
             Check.Equal((uint)Marshal.SizeOf(typeof(SgMeshInfo)), NativeMethods.sg_mesh_info_default().struct_size, "SgMeshInfo");
             Check.Equal((uint)Marshal.SizeOf(typeof(SgBuiltinSurfaceInfo)),
                 NativeMethods.sg_builtin_surface_info_default().struct_size, "SgBuiltinSurfaceInfo");
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgGeneInfo)), NativeMethods.sg_gene_info_default().struct_size, "SgGeneInfo");
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgOptimizeParams)), NativeMethods.sg_optimize_params_default().struct_size, "SgOptimizeParams");
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgFrontInfo)), NativeMethods.sg_front_info_default().struct_size, "SgFrontInfo");
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgGridParams)), NativeMethods.sg_grid_params_default().struct_size, "SgGridParams");
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgGridMetrics)), NativeMethods.sg_grid_metrics_default().struct_size, "SgGridMetrics");
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgStructureParams)), NativeMethods.sg_structure_params_default().struct_size, "SgStructureParams");
+            Check.Equal((uint)Marshal.SizeOf(typeof(SgFrameResult)), NativeMethods.sg_frame_result_default().struct_size, "SgFrameResult");
         }
     }
 }
