@@ -95,6 +95,18 @@ namespace ShellGridGh
             return points;
         }
 
+        /// <summary>Lines between node pairs: <paramref name="pairs"/> holds two indices into <paramref name="xyz"/> per line.</summary>
+        public static List<Line> ToLines(double[] xyz, uint[] pairs)
+        {
+            var lines = new List<Line>(pairs.Length / 2);
+            for (int k = 0; k + 1 < pairs.Length; k += 2)
+            {
+                long a = 3L * pairs[k], b = 3L * pairs[k + 1];
+                lines.Add(new Line(xyz[a], xyz[a + 1], xyz[a + 2], xyz[b], xyz[b + 1], xyz[b + 2]));
+            }
+            return lines;
+        }
+
         /// <summary>Multiplies every coordinate by <paramref name="factor"/> in place and returns the array.</summary>
         public static double[] Scale(double[] xyz, double factor)
         {
