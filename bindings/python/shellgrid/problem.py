@@ -223,10 +223,12 @@ class Problem(_native.Handle):
         feasible). Raises ShellgridError: SG_ERR_GENE_COUNT, SG_ERR_NON_FINITE, SG_ERR_GENE_OUT_OF_RANGE, or the
         stage's code when the design cannot be generated or analysed."""
         g = _genes_in(genes)
-        obj = np.zeros(self.n_objectives)
-        con = np.zeros(self.n_constraints)
+        # At least one element each: the library rejects a NULL output even when it has nothing to write there
+        # (a problem without constraints), see the bindings report.
+        obj = np.zeros(max(self.n_objectives, 1))
+        con = np.zeros(max(self.n_constraints, 1))
         _native.call("sg_problem_evaluate", self, _dptr(g), g.size, _dptr(obj), obj.size, _dptr(con), con.size)
-        return obj, con
+        return obj[: self.n_objectives], con[: self.n_constraints]
 
     def evaluate_batch(self, rows, progress: Optional[Callable[[int, int], object]] = None) -> tuple:
         """Evaluates ``rows`` (``(n, n_genes)``) in parallel; returns ``(objectives (n, m), constraints (n, k),
@@ -307,6 +309,7 @@ class Front(_native.Handle):
                                                                                                    "reserved")})
 
     def _table(self, history: bool, table: int, width: int) -> np.ndarray:
+        """One ``sg_front_values`` table as ``(rows, width)`` (rows from :attr:`info`, so width 0 keeps them)."""
         fn = _native.lib().sg_front_values
 
         def fill(buffers, counts):
@@ -315,7 +318,10 @@ class Front(_native.Handle):
             return fn(self, int(history), table, _dptr(buffers[0]), buffers[0].size, ctypes.byref(counts[0]))
 
         (a,), (n,) = _native.count_then_copy(fill, 1, lambda n: (np.zeros(n),))
-        return a.reshape(n // width, width) if width else a.reshape(0, 0)
+        if width:
+            return a.reshape(n // width, width)
+        info = self.info
+        return a.reshape(info.n_history if history else info.n_front, 0)
 
     def _widths(self):
         i = self.info

@@ -330,3 +330,32 @@ def test_pymoo_adapter(case):
     assert res.F.shape[1] == 2 and np.isfinite(res.F).all()
     with pytest.raises(TypeError):
         GridshellProblem("not a problem")
+
+
+DOME = ('{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 0, "max": 60},'
+        ' {"name": "interior_iterations", "min": 0, "max": 20}], "objectives": ["length_cov"]}')
+
+
+def test_integer_gene_and_no_constraints():
+    with Problem.from_json(DOME) as p:
+        assert [(g.name, g.kind, g.step) for g in p.genes] == [("angle", "real", 0.0), ("interior_iterations", "integer", 1.0)]
+        assert p.objectives == ["length_cov"] and p.constraints == []
+        obj, con = p.evaluate([10, 5])
+        assert obj.shape == (1,) and con.shape == (0,) and obj[0] > 0
+        bobj, bcon, status = p.evaluate_batch([[10, 5], [10, 3]])
+        assert bcon.shape == (2, 0) and status.tolist() == [0, 0]
+        assert bobj[0].tobytes() == obj.tobytes()
+        with p.decode([10, 5]) as g:
+            assert g.metrics.member_cov == obj[0]
+        front = p.optimize(population=6, generations=2)
+        assert front.constraints.shape == (front.info.n_front, 0)
+
+
+def test_front_table_errors(case):
+    with case.optimize(population=8, generations=2) as front:
+        with pytest.raises(ShellgridError) as e:
+            front._table(False, 7, 1)
+        assert e.value.name == "SG_ERR_INVALID_ARGUMENT"
+        front.close()
+        with pytest.raises(ctypes.ArgumentError, match="Front is closed"):
+            front.info
