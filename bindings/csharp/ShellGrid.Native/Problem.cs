@@ -202,10 +202,14 @@ namespace ShellGrid
         public Evaluation Evaluate(double[] genes)
         {
             NotNull(genes, "genes");
-            var objectives = new double[Objectives.Length];
-            var constraints = new double[Constraints.Length];
+            // At least one element each: the library rejects a NULL output even when it has nothing to write there
+            // (a problem without constraints), and runtimes differ in whether an empty array marshals as NULL.
+            var objectives = new double[Math.Max(Objectives.Length, 1)];
+            var constraints = new double[Math.Max(Constraints.Length, 1)];
             ShellGridLibrary.Check(NativeMethods.sg_problem_evaluate(handle, genes, (UIntPtr)genes.Length, objectives,
                 (UIntPtr)objectives.Length, constraints, (UIntPtr)constraints.Length));
+            Array.Resize(ref objectives, Objectives.Length);
+            Array.Resize(ref constraints, Constraints.Length);
             return new Evaluation(objectives, constraints);
         }
 

@@ -271,5 +271,27 @@ namespace ShellGrid.Tests
             p.Dispose();
             Check.Throws<ObjectDisposedException>(() => p.Evaluate(CaseGenes), "disposed problem");
         }
+
+        [Test]
+        public static void IntegerGeneAndNoConstraints()
+        {
+            const string dome = "{\"surface\": {\"builtin\": \"dome\"}, \"genes\": [{\"name\": \"angle\", \"min\": 0, \"max\": 60},"
+                + " {\"name\": \"interior_iterations\", \"min\": 0, \"max\": 20}], \"objectives\": [\"length_cov\"]}";
+            using (Problem p = Problem.FromJson(dome))
+            {
+                Check.Equal(GeneKind.Integer, p.Genes[1].Kind, "integer gene");
+                Check.Equal(1.0, p.Genes[1].Step, "integer step");
+                Check.Equal(0, p.Constraints.Length, "no constraints");
+                Evaluation e = p.Evaluate(new double[] { 10, 5 });
+                Check.Equal(1, e.Objectives.Length, "one objective");
+                Check.Equal(0, e.Constraints.Length, "no constraint values");
+                BatchEvaluation b = p.EvaluateBatch(new[] { new double[] { 10, 5 } });
+                Check.True(SameBits(e.Objectives, b.Objectives), "batch = single");
+                using (Front f = p.Optimize(6, 2))
+                {
+                    Check.Equal(0, f.FrontConstraints.Length, "front without constraints");
+                }
+            }
+        }
     }
 }
