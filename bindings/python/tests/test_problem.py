@@ -4,6 +4,7 @@ callbacks (cancel, exceptions), threads, and the case study."""
 import ctypes
 import json
 import threading
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -45,6 +46,29 @@ def test_case_study_design(case):
     with case.decode(CASE) as grid:
         # the length_cov objective is the grid's coefficient of variation of member lengths
         assert grid.metrics.member_cov == obj[0]
+
+
+def test_same_answers_as_the_cli(case, repo_root):
+    """The CLI (`shellgrid genes` / `shellgrid evaluate --json`, another path through the library) agrees bit for bit."""
+    import os
+    import subprocess
+
+    exe = repo_root / "target" / "release" / "shellgrid"
+    if os.environ.get("CARGO_TARGET_DIR"):
+        exe = Path(os.environ["CARGO_TARGET_DIR"]) / "release" / "shellgrid"
+    if not exe.is_file():
+        pytest.skip(f"{exe} is not built (cargo build --release)")
+    config = str(repo_root / "examples" / "case_study.json")
+    genes = json.loads(subprocess.run([str(exe), "genes", config], check=True, capture_output=True, text=True).stdout)
+    assert [g["name"] for g in genes["genes"]] == [g.name for g in case.genes]
+    assert [(g["min"], g["max"], g["step"]) for g in genes["genes"]] == [(g.min, g.max, g.step) for g in case.genes]
+    assert genes["objectives"] == case.objectives and genes["constraints"] == case.constraints
+    run = subprocess.run([str(exe), "evaluate", config, "--genes", ",".join(map(repr, CASE)), "--json"],
+                         check=True, capture_output=True, text=True)
+    cli = json.loads(run.stdout)
+    obj, con = case.evaluate(CASE)
+    assert [cli["objectives"][n] for n in case.objectives] == obj.tolist()  # JSON floats round-trip exactly
+    assert [cli["constraints"][n] for n in case.constraints] == con.tolist()
 
 
 def test_evaluate_is_deterministic(case):
@@ -338,7 +362,8 @@ DOME = ('{"surface": {"builtin": "dome"}, "genes": [{"name": "angle", "min": 0, 
 
 def test_integer_gene_and_no_constraints():
     with Problem.from_json(DOME) as p:
-        assert [(g.name, g.kind, g.step) for g in p.genes] == [("angle", "real", 0.0), ("interior_iterations", "integer", 1.0)]
+        assert [(g.name, g.kind, g.step) for g in p.genes] == [("angle", "real", 0.0),
+                                                              ("interior_iterations", "integer", 1.0)]
         assert p.objectives == ["length_cov"] and p.constraints == []
         obj, con = p.evaluate([10, 5])
         assert obj.shape == (1,) and con.shape == (0,) and obj[0] > 0
