@@ -121,7 +121,14 @@ namespace ShellGrid.Tests
             using (Problem p = CaseStudy())
             {
                 var calls = new System.Collections.Generic.List<long>();
-                p.EvaluateBatch(Rows(5, 1), (done, total) => { calls.Add(done); Check.Equal(5L, total, "total"); return false; });
+                p.EvaluateBatch(Rows(5, 1), (done, total) =>
+                {
+                    GC.Collect();  // the native delegate must survive a collection during the call
+                    GC.WaitForPendingFinalizers();
+                    calls.Add(done);
+                    Check.Equal(5L, total, "total");
+                    return false;
+                });
                 Check.Equal(5L, calls.Last(), "progress reaches the total");
                 GC.Collect();  // the delegate of the finished call may go; the next call makes its own
                 int n = 4 * 4 * 8 + 1, cancels = 0;
