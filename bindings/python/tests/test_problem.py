@@ -190,6 +190,29 @@ def test_evaluate_from_several_threads(case):
     assert not errors and got == expected
 
 
+def test_batches_with_callbacks_from_several_threads(case):
+    """Callbacks re-enter Python on each calling thread (ctypes takes the GIL); results stay bit-identical."""
+    x = rows(6, seed=5)
+    expected = case.evaluate_batch(x)[0].tobytes()
+    results, errors = {}, []
+
+    def work(i):
+        try:
+            seen = []
+            obj, _, status = case.evaluate_batch(x, progress=lambda done, total: seen.append(threading.get_ident()))
+            assert set(seen) == {threading.get_ident()} and status.tolist() == [0] * 6
+            results[i] = obj.tobytes()
+        except BaseException as e:  # pragma: no cover - reported below
+            errors.append(e)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors and list(results.values()) == [expected] * 4
+
+
 def test_error_messages_are_per_thread(case):
     """A failure on one thread does not change another thread's message."""
     messages = {}
