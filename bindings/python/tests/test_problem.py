@@ -407,3 +407,12 @@ def test_front_table_errors(case):
         front.close()
         with pytest.raises(ctypes.ArgumentError, match="Front is closed"):
             front.info
+
+
+def test_pymoo_is_imported_lazily():
+    from conftest import run_python
+
+    code = ("import sys\nsys.modules['pymoo'] = None\nimport shellgrid.pymoo as sp\n"
+            "try:\n    sp.GridshellProblem\nexcept ImportError:\n    print('lazy')\n")
+    r = run_python(code, {})
+    assert r.returncode == 0 and r.stdout.strip() == "lazy", r.stdout + r.stderr
