@@ -48,6 +48,21 @@ def main():
         ("builtin_surface('case-study')", lambda: shellgrid.builtin_surface("case-study"), 200),
         ("builtin_surfaces()", shellgrid.builtin_surfaces, 2000),
     ]
+    problem = shellgrid.Problem.from_file(Path(__file__).resolve().parents[1] / "examples" / "case_study.json")
+    genes = np.array([1900.0, 15.0, 0.1, -0.2])
+    obj, con = np.zeros(2), np.zeros(1)
+    dp = ctypes.POINTER(ctypes.c_double)
+    raw_eval = _native.lib().sg_problem_evaluate
+    batch = np.tile(genes, (16, 1))
+    rows += [
+        ("raw ctypes sg_problem_evaluate (case study)",
+         lambda: raw_eval(problem, genes.ctypes.data_as(dp), 4, obj.ctypes.data_as(dp), 2, con.ctypes.data_as(dp), 1), 10),
+        ("Problem.evaluate(genes)", lambda: problem.evaluate(genes), 10),
+        ("16 x Problem.evaluate", lambda: [problem.evaluate(g) for g in batch], 1),
+        ("Problem.evaluate_batch(16 rows)", lambda: problem.evaluate_batch(batch), 1),
+        ("Problem.evaluate_batch(16 rows, progress)", lambda: problem.evaluate_batch(batch, lambda d, t: False), 1),
+        ("Problem.decode(genes) + nodes + members", lambda: (lambda g: (g.nodes, g.members))(problem.decode(genes)), 10),
+    ]
     print(f"case-study: {info.n_vertices} vertices, {info.n_faces} faces; numpy {np.__version__}")
     for name, fn, number in rows:
         print(f"{name:45s} {best_us(fn, number):9.1f} us")
