@@ -5,6 +5,10 @@
     >>> shellgrid.validate_mesh(xyz, tri).n_faces == info.n_faces
     True
 
+Design problems (the gene interface) are :class:`Problem` objects: ``Problem.from_file(path).evaluate(genes)``,
+``evaluate_batch``, ``decode`` (a :class:`Grid`) and ``optimize`` (a :class:`Front`); ``shellgrid.pymoo`` adapts
+them to pymoo.
+
 The library is found through ``SHELLGRID_LIB``, then the repository's ``target/release``, then the system
 search path, and is loaded on first use; its C ABI version must equal :data:`ABI_VERSION`.
 """
