@@ -236,8 +236,8 @@ class Problem(_native.Handle):
         :meth:`evaluate` row by row, bit for bit.
 
         ``progress(done, total)`` runs on the calling thread after each chunk; a truthy return cancels the batch
-        (ShellgridError SG_ERR_CANCELLED, remaining rows get status SG_ERR_CANCELLED); an exception inside it
-        cancels too and is re-raised here.
+        (ShellgridError SG_ERR_CANCELLED whose ``partial`` attribute holds the three arrays: rows done before the
+        cancel, the rest with status SG_ERR_CANCELLED); an exception inside it cancels too and is re-raised here.
         """
         a = np.ascontiguousarray(np.asarray(rows, dtype=np.float64))
         if a.ndim == 1 and a.size == 0:
@@ -254,7 +254,12 @@ class Problem(_native.Handle):
             status.ctypes.data_as(ctypes.POINTER(ctypes.c_int32)) if n else None, callback.c_function, None,
         )
         callback.reraise()
-        _native.check(rc)
+        try:
+            _native.check(rc)
+        except _native.ShellgridError as e:
+            if e.status == SG_ERR_CANCELLED:
+                e.partial = (obj, con, status)  # rows done before the cancel; the rest have status SG_ERR_CANCELLED
+            raise
         return obj, con, status
 
     def decode(self, genes) -> Grid:

@@ -149,6 +149,11 @@ def test_batch_cancel_from_the_callback(case):
         case.evaluate_batch(rows(n), progress=cancel)
     assert e.value.name == "SG_ERR_CANCELLED"
     assert len(calls) == 1
+    obj, con, status = e.value.partial
+    done = calls[0]
+    assert (status[:done] == 0).all() and np.isfinite(obj[:done]).all()
+    assert [shellgrid.status_name(int(s)) for s in status[done:]] == ["SG_ERR_CANCELLED"] * (n - done)
+    assert obj[0].tobytes() == case.evaluate(rows(n)[0])[0].tobytes()
 
 
 class Boom(Exception):
