@@ -5,6 +5,10 @@
     >>> shellgrid.validate_mesh(xyz, tri).n_faces == info.n_faces
     True
 
+Design problems (the gene interface) are :class:`Problem` objects: ``Problem.from_file(path).evaluate(genes)``,
+``evaluate_batch``, ``decode`` (a :class:`Grid`) and ``optimize`` (a :class:`Front`); ``shellgrid.pymoo`` adapts
+them to pymoo.
+
 The library is found through ``SHELLGRID_LIB``, then the repository's ``target/release``, then the system
 search path, and is loaded on first use; its C ABI version must equal :data:`ABI_VERSION`.
 """
@@ -19,7 +23,9 @@ from ._native import (
 )
 from ._native import lib as _lib
 from .builtins import BuiltinSurfaceInfo, builtin_supports, builtin_surface, builtin_surface_info, builtin_surfaces
+from .grid import FrameResult, Grid, GridMetrics
 from .mesh import MeshInfo, validate_mesh
+from .problem import Front, FrontInfo, Gene, Problem
 
 
 def version() -> str:
@@ -35,8 +41,15 @@ def abi_version() -> int:
 __all__ = [
     "ABI_VERSION",
     "BuiltinSurfaceInfo",
+    "FrameResult",
+    "Front",
+    "FrontInfo",
+    "Gene",
+    "Grid",
+    "GridMetrics",
     "LibraryLoadError",
     "MeshInfo",
+    "Problem",
     "ShellgridError",
     "abi_version",
     "builtin_supports",
