@@ -1620,6 +1620,12 @@ int32_t sg_problem_counts(const struct SgProblem *problem,
                           size_t *n_constraints);
 
 /**
+ * Writes the length of the problem's model unit in metres (0.001 for a roof in millimetres): gene
+ * values such as `length` and `dx` are in that unit.
+ */
+int32_t sg_problem_model_unit(const struct SgProblem *problem, double *model_unit_m);
+
+/**
  * An `SgGeneInfo` with `struct_size` set.
  */
 struct SgGeneInfo sg_gene_info_default(void);

@@ -87,6 +87,17 @@ pub unsafe extern "C" fn sg_problem_counts(
     })
 }
 
+/// Writes the length of the problem's model unit in metres (0.001 for a roof in millimetres): gene
+/// values such as `length` and `dx` are in that unit.
+#[no_mangle]
+pub unsafe extern "C" fn sg_problem_model_unit(problem: *const SgProblem, model_unit_m: *mut f64) -> i32 {
+    ffi_boundary!({
+        let p = &arg(problem, "problem")?.inner;
+        *out(model_unit_m, "model_unit_m")? = p.model_unit_m();
+        Ok(())
+    })
+}
+
 /// Gene kinds in `SgGeneInfo::kind`.
 pub const SG_GENE_REAL: i32 = 0;
 /// An integer gene.
@@ -209,8 +220,12 @@ pub unsafe extern "C" fn sg_problem_evaluate(
         check_capacity(objectives, objectives_capacity, p.objective_names().len(), "objectives")?;
         check_capacity(constraints, constraints_capacity, p.constraint_names().len(), "constraints")?;
         let (_, scores) = p.evaluate_genes(genes)?;
-        copy_out(&scores.objectives, objectives, objectives_capacity, std::ptr::null_mut(), "objectives")?;
-        copy_out(&scores.constraints, constraints, constraints_capacity, std::ptr::null_mut(), "constraints")
+        for (values, buf) in [(&scores.objectives, objectives), (&scores.constraints, constraints)] {
+            if !values.is_empty() {
+                std::ptr::copy_nonoverlapping(values.as_ptr(), buf, values.len());
+            }
+        }
+        Ok(())
     })
 }
 

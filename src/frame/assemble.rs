@@ -129,15 +129,24 @@ impl Pattern {
         let mut slots = vec![u32::MAX; elements.len() * 144];
         for (e, el) in elements.iter().enumerate() {
             let d = dofs.element_dofs(el);
+            // Position of node block (p, q) in column block q, for the four node pairs of the element
+            // (only pairs with p <= q are stored: the upper triangle).
+            let block = |p: u32, q: u32| -> Option<usize> {
+                let list = &up_idx[up_ptr[q as usize]..up_ptr[q as usize + 1]];
+                list.binary_search(&p).ok().map(|i| up_ptr[q as usize] + i)
+            };
+            let blocks = [
+                [block(el.nodes[0], el.nodes[0]), block(el.nodes[0], el.nodes[1])],
+                [block(el.nodes[1], el.nodes[0]), block(el.nodes[1], el.nodes[1])],
+            ];
             for a in 0..12 {
                 for b in 0..12 {
                     let (r, c) = (d[a], d[b]);
                     if r == RESTRAINED || c == RESTRAINED || r > c {
                         continue;
                     }
-                    let (p, q) = (el.nodes[a / 6] as usize, el.nodes[b / 6] as usize);
-                    let list = &up_idx[up_ptr[q]..up_ptr[q + 1]];
-                    let t = up_ptr[q] + list.binary_search(&(p as u32)).expect("neighbour in the pattern");
+                    let p = el.nodes[a / 6] as usize;
+                    let t = blocks[a / 6][b / 6].expect("neighbour in the pattern");
                     slots[e * 144 + a * 12 + b] = (col_ptr[c as usize] + up_off[t] + rank(6 * p + a % 6)) as u32;
                 }
             }

@@ -178,6 +178,11 @@ impl GridProblem {
         &self.config
     }
 
+    /// Length of the model unit in metres.
+    pub fn model_unit_m(&self) -> f64 {
+        self.surface_options.model_unit_m
+    }
+
     /// The prepared (undisplaced) surface.
     pub fn surface(&self) -> &Surface {
         &self.surface

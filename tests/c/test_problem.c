@@ -44,6 +44,11 @@ int main(void) {
     CHECK_STATUS(sg_problem_new_json(CONFIG, NULL, &p), SG_OK);
     CHECK(p != NULL);
 
+    double unit = 0.0;
+    CHECK_STATUS(sg_problem_model_unit(p, &unit), SG_OK);
+    CHECK(unit == 0.001);
+    CHECK_STATUS(sg_problem_model_unit(p, NULL), SG_ERR_NULL_POINTER);
+    CHECK_STATUS(sg_problem_model_unit(NULL, &unit), SG_ERR_NULL_POINTER);
     size_t n_genes = 0, n_obj = 0, n_con = 0;
     CHECK_STATUS(sg_problem_counts(p, &n_genes, &n_obj, &n_con), SG_OK);
     CHECK(n_genes == 4 && n_obj == 2 && n_con == 1);
@@ -157,6 +162,16 @@ int main(void) {
     CHECK_STATUS(sg_front_info(NULL, &fi), SG_ERR_NULL_POINTER);
 
     sg_front_free(NULL);
+    sg_problem_free(p);
+
+    /* A problem without constraints accepts NULL for the (empty) constraint buffer. */
+    CHECK_STATUS(sg_problem_new_json("{\"surface\": {\"builtin\": \"saddle\"}, \"genes\": [{\"name\": \"angle\","
+                                     " \"min\": 0, \"max\": 60}], \"objectives\": [\"length_cov\"]}",
+                                     NULL, &p),
+                 SG_OK);
+    double angle = 10.0, cov = 0.0;
+    CHECK_STATUS(sg_problem_evaluate(p, &angle, 1, &cov, 1, NULL, 0), SG_OK);
+    CHECK(cov > 0.0 && cov < 0.2);
     sg_problem_free(p);
     sg_problem_free(NULL);
     return sg_test_summary();
