@@ -13,6 +13,7 @@ pub mod error;
 pub mod ffi;
 pub mod mesh;
 pub mod surfaces;
+mod svg;
 // further pipeline stages (one module each) are declared below, in pipeline order
 pub mod flatten;
 // [stage modules]

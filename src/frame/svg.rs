@@ -60,11 +60,7 @@ pub fn deformed_svg(
     let height = (hi[1] - lo[1]) * px + 2.0 * MARGIN + LEGEND;
     let xy = |p: [f64; 2]| [MARGIN + (p[0] - lo[0]) * px, MARGIN + (p[1] - lo[1]) * px];
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH:.0}" height="{height:.0}" viewBox="0 0 {WIDTH:.0} {height:.0}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    s.push_str(&crate::svg::open(WIDTH, height));
     let line = |s: &mut String, a: [f64; 2], b: [f64; 2], colour: &str, width: f64| {
         let (p, q) = (xy(a), xy(b));
         let _ = writeln!(
@@ -85,7 +81,7 @@ pub fn deformed_svg(
         let _ = writeln!(s, r#"<path d="M {:.2} {:.2} l -6 10 l 12 0 z" fill="black"/>"#, p[0], p[1]);
     }
     let y0 = height - LEGEND + 15.0;
-    let _ = writeln!(s, r#"<text x="{MARGIN}" y="{y0:.0}">{}</text>"#, escape(title));
+    let _ = writeln!(s, r#"<text x="{MARGIN}" y="{y0:.0}">{}</text>"#, crate::svg::escape(title));
     let _ = writeln!(
         s,
         r#"<text x="{MARGIN}" y="{:.0}">strain energy {:.4e} J, max displacement {:.2} mm (drawn x{:.0}), max utilisation {:.3}</text>"#,
@@ -109,10 +105,6 @@ pub fn deformed_svg(
         writeln!(s, r#"<text x="{:.0}" y="{:.0}">utilisation; triangles: supports</text>"#, MARGIN + 310.0, y0 + 40.0);
     let _ = writeln!(s, "</svg>");
     s
-}
-
-fn escape(t: &str) -> String {
-    t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 #[cfg(test)]

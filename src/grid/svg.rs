@@ -57,11 +57,7 @@ pub fn svg_string(grid: &Grid, view: View, title: &str) -> String {
     let mean = lengths.iter().sum::<f64>() / lengths.len().max(1) as f64;
     let dev_max = lengths.iter().map(|l| ((l - mean) / mean).abs()).fold(0.0f64, f64::max).max(1e-9);
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH:.0}" height="{height:.0}" viewBox="0 0 {WIDTH:.0} {height:.0}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    s.push_str(&crate::svg::open(WIDTH, height));
     let _ = writeln!(s, r#"<g stroke-width="1.4" stroke-linecap="round">"#);
     for (m, &[a, b]) in grid.members.iter().enumerate() {
         let (p, q) = (xy(pts[a as usize]), xy(pts[b as usize]));
@@ -98,7 +94,7 @@ pub fn svg_string(grid: &Grid, view: View, title: &str) -> String {
     let _ = writeln!(
         s,
         r#"<text x="{MARGIN}" y="{y0:.1}">{} ({view_name}): {} nodes, {} members, mean length {:.4}</text>"#,
-        escape(title),
+        crate::svg::escape(title),
         grid.n_nodes(),
         grid.members.len(),
         mean
@@ -146,10 +142,6 @@ pub fn svg_string(grid: &Grid, view: View, title: &str) -> String {
     );
     let _ = writeln!(s, "</svg>");
     s
-}
-
-fn escape(t: &str) -> String {
-    t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 #[cfg(test)]

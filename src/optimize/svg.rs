@@ -39,11 +39,6 @@ fn tick_label(v: f64) -> String {
     }
 }
 
-/// Escapes text for SVG.
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
-}
-
 /// The SVG document of a run's history, front and picks (picks index the front).
 pub fn pareto_svg(result: &RunResult, picks: &[Pick]) -> String {
     let records = &result.history.records;
@@ -94,14 +89,10 @@ pub fn pareto_svg(result: &RunResult, picks: &[Pick]) -> String {
     let sx = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
     let sy = |y: f64| TOP + (1.0 - (y - y0) / (y1 - y0)) * ph;
     let names = &result.history.objective_names;
-    let name = |k: usize| escape(names.get(k).map_or("", String::as_str));
+    let name = |k: usize| crate::svg::escape(names.get(k).map_or("", String::as_str));
 
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    s.push_str(&crate::svg::open(WIDTH, HEIGHT));
     let _ = writeln!(s, r##"<rect x="{LEFT}" y="{TOP}" width="{pw}" height="{ph}" fill="none" stroke="#444"/>"##);
     for t in ticks(x0, x1) {
         let x = sx(t);
@@ -179,7 +170,7 @@ pub fn pareto_svg(result: &RunResult, picks: &[Pick]) -> String {
             sy(y),
             sx(x) + 8.0,
             sy(y) - 8.0,
-            escape(&p.label)
+            crate::svg::escape(&p.label)
         );
     }
     s.push_str("</svg>\n");
