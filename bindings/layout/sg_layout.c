@@ -80,6 +80,7 @@ int main(void) {
     FIELD(SgGridParams, boundary_iterations);
     FIELD(SgGridParams, interior_iterations);
     FIELD(SgGridParams, strength);
+    FIELD(SgGridParams, fairing);
     FIELD(SgGridParams, min_angle_deg);
     FIELD(SgGridParams, polish_angle_deg);
     FIELD(SgGridParams, fixed_points);

@@ -2,7 +2,7 @@
 //! count-then-copy accessors, a flat metrics struct and the full JSON report.
 
 use super::surface::SgSurface;
-use super::{arg, check_struct_size, copy_out, copy_string_out, ffi_boundary, out, slice};
+use super::{arg, check_struct_size, copy_rows_out, copy_string_out, ffi_boundary, out, slice};
 use crate::grid::{Grid, GridParams};
 use crate::smooth::SmoothOptions;
 use crate::surface::GridReport;
@@ -218,13 +218,8 @@ pub unsafe extern "C" fn sg_grid_nodes(
 ) -> i32 {
     ffi_boundary!({
         let g = &arg(grid, "grid")?.grid;
-        let n = out(n_nodes, "n_nodes")?;
-        if !xyz.is_null() {
-            let flat: Vec<f64> = g.positions.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-            copy_out(&flat, xyz, capacity, std::ptr::null_mut(), "xyz")?;
-        }
-        *n = g.n_nodes();
-        Ok(())
+        let points: Vec<[f64; 3]> = g.positions.iter().map(|p| [p.x, p.y, p.z]).collect();
+        copy_rows_out(&points, xyz, capacity, n_nodes, "xyz")
     })
 }
 
@@ -237,16 +232,7 @@ pub unsafe extern "C" fn sg_grid_triangles(
     capacity: usize,
     n_tri: *mut usize,
 ) -> i32 {
-    ffi_boundary!({
-        let g = &arg(grid, "grid")?.grid;
-        let n = out(n_tri, "n_tri")?;
-        if !tri.is_null() {
-            let flat: Vec<u32> = g.triangles.iter().flatten().copied().collect();
-            copy_out(&flat, tri, capacity, std::ptr::null_mut(), "tri")?;
-        }
-        *n = g.triangles.len();
-        Ok(())
-    })
+    ffi_boundary!({ copy_rows_out(&arg(grid, "grid")?.grid.triangles, tri, capacity, n_tri, "tri") })
 }
 
 /// Copies members (unique edges, `a < b`, sorted): `pairs` receives `2 * n_members` node indices
@@ -258,16 +244,7 @@ pub unsafe extern "C" fn sg_grid_members(
     capacity: usize,
     n_members: *mut usize,
 ) -> i32 {
-    ffi_boundary!({
-        let g = &arg(grid, "grid")?.grid;
-        let n = out(n_members, "n_members")?;
-        if !pairs.is_null() {
-            let flat: Vec<u32> = g.members.iter().flatten().copied().collect();
-            copy_out(&flat, pairs, capacity, std::ptr::null_mut(), "pairs")?;
-        }
-        *n = g.members.len();
-        Ok(())
-    })
+    ffi_boundary!({ copy_rows_out(&arg(grid, "grid")?.grid.members, pairs, capacity, n_members, "pairs") })
 }
 
 /// Copies per-node boundary flags (`SG_NODE_INTERIOR` 0, `SG_NODE_BOUNDARY` 1, `SG_NODE_CORNER` 2),
@@ -281,12 +258,8 @@ pub unsafe extern "C" fn sg_grid_node_flags(
 ) -> i32 {
     ffi_boundary!({
         let g = &arg(grid, "grid")?.grid;
-        let n = out(n_nodes, "n_nodes")?;
-        if !flags.is_null() {
-            copy_out(&g.node_flags, flags, capacity, std::ptr::null_mut(), "flags")?;
-        }
-        *n = g.n_nodes();
-        Ok(())
+        let rows: Vec<[u8; 1]> = g.node_flags.iter().map(|&f| [f]).collect();
+        copy_rows_out(&rows, flags, capacity, n_nodes, "flags")
     })
 }
 
@@ -300,12 +273,8 @@ pub unsafe extern "C" fn sg_grid_valences(
 ) -> i32 {
     ffi_boundary!({
         let g = &arg(grid, "grid")?.grid;
-        let n = out(n_nodes, "n_nodes")?;
-        if !valences.is_null() {
-            copy_out(&g.valence, valences, capacity, std::ptr::null_mut(), "valences")?;
-        }
-        *n = g.n_nodes();
-        Ok(())
+        let rows: Vec<[u32; 1]> = g.valence.iter().map(|&v| [v]).collect();
+        copy_rows_out(&rows, valences, capacity, n_nodes, "valences")
     })
 }
 

@@ -184,35 +184,8 @@ pub unsafe extern "C" fn sg_builtin_surface_mesh(
 ) -> i32 {
     ffi_boundary!({
         let s = surfaces::builtin_cached(string(name, "name")?)?;
-        let nv = out(n_vertices, "n_vertices")?;
-        let nt = out(n_tri, "n_tri")?;
-        let flat_xyz: Vec<f64> = s.mesh.positions.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-        let flat_tri: Vec<u32> = s.mesh.triangles.iter().flatten().copied().collect();
-        if !xyz.is_null() || !tri.is_null() {
-            // Check both buffers before copying into either: outputs are written only on success.
-            check_buffer(xyz, xyz_capacity, flat_xyz.len(), "xyz")?;
-            check_buffer(tri, tri_capacity, flat_tri.len(), "tri")?;
-            copy_out(&flat_xyz, xyz, xyz_capacity, std::ptr::null_mut(), "xyz")?;
-            copy_out(&flat_tri, tri, tri_capacity, std::ptr::null_mut(), "tri")?;
-        }
-        *nv = s.mesh.n_vertices();
-        *nt = s.mesh.n_faces();
-        Ok(())
+        super::copy_mesh_out(&s.mesh, xyz, xyz_capacity, tri, tri_capacity, n_vertices, n_tri)
     })
-}
-
-/// Fails unless `buf` is non-NULL and holds at least `need` elements.
-fn check_buffer<T>(buf: *mut T, capacity: usize, need: usize, name: &str) -> Result<(), FfiError> {
-    if buf.is_null() {
-        return Err(FfiError::new(super::status::SG_ERR_NULL_POINTER, format!("`{name}` must not be NULL")));
-    }
-    if capacity < need {
-        return Err(FfiError::new(
-            super::status::SG_ERR_BUFFER_TOO_SMALL,
-            format!("`{name}` holds {capacity} elements but {need} are needed"),
-        ));
-    }
-    Ok(())
 }
 
 /// Copies the suggested support points of built-in roof `name` (`3 * n` doubles), count-then-copy.

@@ -150,6 +150,65 @@ pub(crate) unsafe fn copy_out<T: Copy>(
     Ok(())
 }
 
+/// Fails unless `buf` holds at least `need` elements: NULL is accepted only when `need` is 0. Used to
+/// check every output buffer of a call before writing any of them (outputs only on success).
+pub(crate) fn check_buffer<T>(buf: *mut T, capacity: usize, need: usize, name: &str) -> FfiResult {
+    if need > 0 && buf.is_null() {
+        return Err(null(name));
+    }
+    if capacity < need {
+        return Err(FfiError::new(
+            SG_ERR_BUFFER_TOO_SMALL,
+            format!("`{name}` holds {capacity} elements but {need} are needed"),
+        ));
+    }
+    Ok(())
+}
+
+/// Count-then-copy of fixed-size rows (points, triangles, members, per-node values): writes the row
+/// count to `*n_rows`; when `buf` is not NULL copies the rows flattened (`capacity` in elements).
+pub(crate) unsafe fn copy_rows_out<T: Copy, const N: usize>(
+    rows: &[[T; N]],
+    buf: *mut T,
+    capacity: usize,
+    n_rows: *mut usize,
+    name: &str,
+) -> FfiResult {
+    let n = out(n_rows, "count")?;
+    if !buf.is_null() {
+        let flat: Vec<T> = rows.iter().flatten().copied().collect();
+        copy_out(&flat, buf, capacity, std::ptr::null_mut(), name)?;
+    }
+    *n = rows.len();
+    Ok(())
+}
+
+/// Count-then-copy of a mesh: writes the counts; when `xyz` or `tri` is not NULL, checks both buffers
+/// (`3 * n_vertices` doubles, `3 * n_tri` indices) and then copies into both.
+pub(crate) unsafe fn copy_mesh_out(
+    mesh: &crate::mesh::TriMesh,
+    xyz: *mut f64,
+    xyz_capacity: usize,
+    tri: *mut u32,
+    tri_capacity: usize,
+    n_vertices: *mut usize,
+    n_tri: *mut usize,
+) -> FfiResult {
+    let nv = out(n_vertices, "n_vertices")?;
+    let nt = out(n_tri, "n_tri")?;
+    if !xyz.is_null() || !tri.is_null() {
+        let flat_xyz: Vec<f64> = mesh.positions.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
+        let flat_tri: Vec<u32> = mesh.triangles.iter().flatten().copied().collect();
+        check_buffer(xyz, xyz_capacity, flat_xyz.len(), "xyz")?;
+        check_buffer(tri, tri_capacity, flat_tri.len(), "tri")?;
+        std::ptr::copy_nonoverlapping(flat_xyz.as_ptr(), xyz, flat_xyz.len());
+        std::ptr::copy_nonoverlapping(flat_tri.as_ptr(), tri, flat_tri.len());
+    }
+    *nv = mesh.n_vertices();
+    *nt = mesh.n_faces();
+    Ok(())
+}
+
 /// Copies a string as UTF-8 with a terminating NUL (count includes the NUL), count-then-copy.
 pub(crate) unsafe fn copy_string_out(
     s: &str,

@@ -8,7 +8,9 @@
 
 use super::grid::SgGrid;
 use super::status::{SG_ERR_CANCELLED, SG_ERR_INVALID_ARGUMENT, SG_OK};
-use super::{arg, check_struct_size, copy_out, copy_string_out, ffi_boundary, out, slice, string, FfiError, FfiResult};
+use super::{
+    arg, check_buffer, check_struct_size, copy_out, copy_string_out, ffi_boundary, out, slice, string, FfiError,
+};
 use crate::genome::GridProblem;
 use crate::optimize::{optimize, GeneKind, OptimizeOptions, Problem, RunResult};
 use std::ffi::{c_char, c_void};
@@ -217,8 +219,8 @@ pub unsafe extern "C" fn sg_problem_evaluate(
     ffi_boundary!({
         let p = &arg(problem, "problem")?.inner;
         let genes = slice(genes, n_genes, "genes")?;
-        check_capacity(objectives, objectives_capacity, p.objective_names().len(), "objectives")?;
-        check_capacity(constraints, constraints_capacity, p.constraint_names().len(), "constraints")?;
+        check_buffer(objectives, objectives_capacity, p.objective_names().len(), "objectives")?;
+        check_buffer(constraints, constraints_capacity, p.constraint_names().len(), "constraints")?;
         let (_, scores) = p.evaluate_genes(genes)?;
         for (values, buf) in [(&scores.objectives, objectives), (&scores.constraints, constraints)] {
             if !values.is_empty() {
@@ -227,20 +229,6 @@ pub unsafe extern "C" fn sg_problem_evaluate(
         }
         Ok(())
     })
-}
-
-/// Checks an output buffer before any work: NULL is allowed only when nothing is to be written.
-unsafe fn check_capacity(buf: *mut f64, capacity: usize, need: usize, name: &str) -> FfiResult {
-    if need > 0 && buf.is_null() {
-        return Err(FfiError::new(super::status::SG_ERR_NULL_POINTER, format!("`{name}` must not be NULL")));
-    }
-    if capacity < need {
-        return Err(FfiError::new(
-            super::status::SG_ERR_BUFFER_TOO_SMALL,
-            format!("`{name}` holds {capacity} values but {need} are needed"),
-        ));
-    }
-    Ok(())
 }
 
 /// Evaluates `n_rows` gene vectors (row-major `n_rows x n_genes` doubles) in parallel; results do

@@ -3,7 +3,7 @@
 
 use super::flatten::{SG_FLATTEN_MODE_ISOMETRIC, SG_FLATTEN_MODE_PLAN};
 use super::status::SG_ERR_INVALID_ARGUMENT;
-use super::{arg, check_struct_size, copy_out, ffi_boundary, out, FfiError};
+use super::{arg, check_struct_size, copy_rows_out, ffi_boundary, out, FfiError};
 use crate::flatten::{FlattenMode, FlattenOptions};
 use crate::metrics::MetricsOptions;
 use crate::prepare::PrepareOptions;
@@ -132,20 +132,7 @@ pub unsafe extern "C" fn sg_surface_m2(
 ) -> i32 {
     ffi_boundary!({
         let s = &arg(surface, "surface")?.inner;
-        let nv = out(n_vertices, "n_vertices")?;
-        let nt = out(n_tri, "n_tri")?;
-        let m2 = s.m2();
-        if !xyz.is_null() || !tri.is_null() {
-            let flat_xyz: Vec<f64> = m2.positions.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-            let flat_tri: Vec<u32> = m2.triangles.iter().flatten().copied().collect();
-            check_capacity(xyz_capacity, flat_xyz.len(), "xyz")?;
-            check_capacity(tri_capacity, flat_tri.len(), "tri")?;
-            copy_out(&flat_xyz, xyz, xyz_capacity, std::ptr::null_mut(), "xyz")?;
-            copy_out(&flat_tri, tri, tri_capacity, std::ptr::null_mut(), "tri")?;
-        }
-        *nv = m2.n_vertices();
-        *nt = m2.n_faces();
-        Ok(())
+        super::copy_mesh_out(s.m2(), xyz, xyz_capacity, tri, tri_capacity, n_vertices, n_tri)
     })
 }
 
@@ -158,26 +145,5 @@ pub unsafe extern "C" fn sg_surface_uv(
     capacity: usize,
     n_vertices: *mut usize,
 ) -> i32 {
-    ffi_boundary!({
-        let s = &arg(surface, "surface")?.inner;
-        let n = out(n_vertices, "n_vertices")?;
-        if !uv.is_null() {
-            let flat: Vec<f64> = s.uv().iter().flatten().copied().collect();
-            copy_out(&flat, uv, capacity, std::ptr::null_mut(), "uv")?;
-        }
-        *n = s.uv().len();
-        Ok(())
-    })
-}
-
-/// Fails with `SG_ERR_BUFFER_TOO_SMALL` unless `capacity >= need` (checked before any copy, so
-/// nothing is written on failure).
-pub(crate) fn check_capacity(capacity: usize, need: usize, name: &str) -> Result<(), FfiError> {
-    if capacity < need {
-        return Err(FfiError::new(
-            super::status::SG_ERR_BUFFER_TOO_SMALL,
-            format!("`{name}` holds {capacity} elements but {need} are needed"),
-        ));
-    }
-    Ok(())
+    ffi_boundary!({ copy_rows_out(arg(surface, "surface")?.inner.uv(), uv, capacity, n_vertices, "uv") })
 }

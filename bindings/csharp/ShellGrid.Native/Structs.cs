@@ -152,6 +152,8 @@ namespace ShellGrid.Native
         public uint interior_iterations;
         /// <summary>Smoothing step, (0, 1].</summary>
         public double strength;
+        /// <summary>Laplacian share of the interior relaxation step (0 = pure springs).</summary>
+        public double fairing;
         /// <summary>Smoothing quality guard, degrees.</summary>
         public double min_angle_deg;
         /// <summary>Quality polish threshold, degrees (0 = no polish).</summary>

@@ -43,6 +43,7 @@ class SgGridParams(ctypes.Structure):
         ("boundary_iterations", ctypes.c_uint32),
         ("interior_iterations", ctypes.c_uint32),
         ("strength", ctypes.c_double),
+        ("fairing", ctypes.c_double),
         ("min_angle_deg", ctypes.c_double),
         ("polish_angle_deg", ctypes.c_double),
         ("fixed_points", ctypes.POINTER(ctypes.c_double)),
