@@ -1779,6 +1779,21 @@ int32_t sg_surface_uv(const struct SgSurface *surface,
                       size_t capacity,
                       size_t *n_vertices);
 
+/**
+ * Fills `*report` with the flattening report of the surface's preparation (flipped triangles,
+ * boundary overlaps, distortion, method, iterations).
+ */
+int32_t sg_surface_flatten_report(const struct SgSurface *surface, struct SgFlattenReport *report);
+
+/**
+ * The whole preparation report (remesh and flatten) as JSON, count-then-copy (`*len` includes the
+ * terminating NUL).
+ */
+int32_t sg_surface_report_json(const struct SgSurface *surface,
+                               char *buf,
+                               size_t capacity,
+                               size_t *len);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -1,18 +1,20 @@
 //! C ABI for prepared surfaces (`SgSurface`): a roof mesh with its flat domain and spatial indices,
 //! built once and shared (immutable, thread-safe) by every grid evaluation.
 
-use super::flatten::{SG_FLATTEN_MODE_ISOMETRIC, SG_FLATTEN_MODE_PLAN};
+use super::flatten::{report_to_c, SgFlattenReport, SG_FLATTEN_MODE_ISOMETRIC, SG_FLATTEN_MODE_PLAN};
 use super::status::SG_ERR_INVALID_ARGUMENT;
-use super::{arg, check_struct_size, copy_rows_out, ffi_boundary, out, FfiError};
+use super::{arg, check_struct_size, copy_rows_out, copy_string_out, ffi_boundary, out, FfiError};
 use crate::flatten::{FlattenMode, FlattenOptions};
 use crate::metrics::MetricsOptions;
-use crate::prepare::PrepareOptions;
+use crate::prepare::{PrepareOptions, PrepareReport};
 use crate::remesh::RemeshOptions;
 use crate::surface::{Surface, SurfaceOptions};
 
 /// Opaque handle to a prepared surface. Create with `sg_surface_new`, release with `sg_surface_free`.
 pub struct SgSurface {
     pub(crate) inner: Surface,
+    /// What the preparation did (remesh and flatten reports).
+    report: PrepareReport,
 }
 
 /// Parameters of `sg_surface_new`; fill with `sg_surface_params_default`.
@@ -104,8 +106,8 @@ pub unsafe extern "C" fn sg_surface_new(
                 ..FlattenOptions::default()
             },
         };
-        let (inner, _) = Surface::prepare(&mesh, &prepare)?;
-        *slot = Box::into_raw(Box::new(SgSurface { inner }));
+        let (inner, report) = Surface::prepare(&mesh, &prepare)?;
+        *slot = Box::into_raw(Box::new(SgSurface { inner, report }));
         Ok(())
     })
 }
@@ -146,4 +148,34 @@ pub unsafe extern "C" fn sg_surface_uv(
     n_vertices: *mut usize,
 ) -> i32 {
     ffi_boundary!({ copy_rows_out(arg(surface, "surface")?.inner.uv(), uv, capacity, n_vertices, "uv") })
+}
+
+/// Fills `*report` with the flattening report of the surface's preparation (flipped triangles,
+/// boundary overlaps, distortion, method, iterations).
+#[no_mangle]
+pub unsafe extern "C" fn sg_surface_flatten_report(surface: *const SgSurface, report: *mut SgFlattenReport) -> i32 {
+    ffi_boundary!({
+        let s = arg(surface, "surface")?;
+        let r = out(report, "report")?;
+        check_struct_size::<SgFlattenReport>(r.struct_size, "report")?;
+        *r = report_to_c(&s.report.flatten, r.struct_size);
+        Ok(())
+    })
+}
+
+/// The whole preparation report (remesh and flatten) as JSON, count-then-copy (`*len` includes the
+/// terminating NUL).
+#[no_mangle]
+pub unsafe extern "C" fn sg_surface_report_json(
+    surface: *const SgSurface,
+    buf: *mut std::ffi::c_char,
+    capacity: usize,
+    len: *mut usize,
+) -> i32 {
+    ffi_boundary!({
+        let s = arg(surface, "surface")?;
+        let json = serde_json::to_string(&s.report)
+            .map_err(|e| FfiError::new(SG_ERR_INVALID_ARGUMENT, format!("report cannot be written as JSON: {e}")))?;
+        copy_string_out(&json, buf, capacity, len, "buf")
+    })
 }

@@ -81,6 +81,20 @@ static void test_surface(void) {
     CHECK_STATUS(sg_surface_new(xyz, 4, tri, 2, &prep, &s), SG_OK);
     CHECK_STATUS(sg_surface_m2(s, NULL, 0, NULL, 0, &nv, &nt), SG_OK);
     CHECK(nv > 4 && nt > 2); /* the remesher refined the square */
+    SgFlattenReport fr = sg_flatten_report_default();
+    CHECK_STATUS(sg_surface_flatten_report(s, &fr), SG_OK);
+    CHECK(fr.flipped_triangles == 0 && fr.boundary_overlaps == 0);
+    CHECK_STATUS(sg_surface_flatten_report(NULL, &fr), SG_ERR_NULL_POINTER);
+    SgFlattenReport small_report = sg_flatten_report_default();
+    small_report.struct_size = 4;
+    CHECK_STATUS(sg_surface_flatten_report(s, &small_report), SG_ERR_STRUCT_SIZE);
+    size_t json_len = 0;
+    CHECK_STATUS(sg_surface_report_json(s, NULL, 0, &json_len), SG_OK);
+    CHECK(json_len > 10);
+    char *json = malloc(json_len);
+    CHECK_STATUS(sg_surface_report_json(s, json, json_len, &json_len), SG_OK);
+    CHECK(strstr(json, "\"remesh\"") != NULL && strstr(json, "\"flatten\"") != NULL);
+    free(json);
     sg_surface_free(s);
 }
 
