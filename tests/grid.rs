@@ -1,9 +1,10 @@
 //! Integration tests of the grid stage (issue 5): lattice, snapping, mapping back, staged smoothing
 //! and metrics on every built-in roof, with the bars as invariants over the gene range and a seeded
-//! property test. Surfaces are prepared by plan projection (M2 = M1, uv = (x, y)), a valid
-//! flattening for these height-field roofs.
+//! property test. Surfaces are prepared as users prepare them: remeshed at l / 3 and flattened
+//! isometrically (`Surface::prepare`).
 
 use shellgrid::grid::{Grid, GridParams, NODE_CORNER, NODE_INTERIOR};
+use shellgrid::prepare::PrepareOptions;
 use shellgrid::surface::{GridReport, Surface, SurfaceOptions};
 use shellgrid::{surfaces, Error};
 use std::sync::OnceLock;
@@ -15,11 +16,9 @@ fn surface(name: &str) -> &'static Surface {
             .iter()
             .map(|n| {
                 let s = surfaces::builtin_cached(n).unwrap();
-                Surface::plan_projection(
-                    s.mesh.clone(),
-                    &SurfaceOptions { model_unit_m: s.model_unit_m, ..Default::default() },
-                )
-                .unwrap()
+                // The real pipeline: remesh (M2) and isometric flattening (Mp), then the grid stages.
+                let options = SurfaceOptions { model_unit_m: s.model_unit_m, ..Default::default() };
+                Surface::prepare(&s.mesh, &PrepareOptions::for_grid(&s.mesh, s.grid_length, options)).unwrap().0
             })
             .collect()
     });
