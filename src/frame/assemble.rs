@@ -122,10 +122,9 @@ impl Pattern {
                 col_ptr[c as usize + 1] = row_idx.len();
             }
         }
-        let rank = |g: usize| -> usize {
-            let node = g / 6;
-            (0..g % 6).filter(|&k| dofs.index[6 * node + k] != RESTRAINED).count()
-        };
+        // rank[g]: free DOFs of g's node that come before DOF g (its row offset inside the node block).
+        let rank: Vec<usize> =
+            (0..6 * nn).map(|g| (0..g % 6).filter(|&k| dofs.index[6 * (g / 6) + k] != RESTRAINED).count()).collect();
         let mut slots = vec![u32::MAX; elements.len() * 144];
         for (e, el) in elements.iter().enumerate() {
             let d = dofs.element_dofs(el);
@@ -147,7 +146,7 @@ impl Pattern {
                     }
                     let p = el.nodes[a / 6] as usize;
                     let t = blocks[a / 6][b / 6].expect("neighbour in the pattern");
-                    slots[e * 144 + a * 12 + b] = (col_ptr[c as usize] + up_off[t] + rank(6 * p + a % 6)) as u32;
+                    slots[e * 144 + a * 12 + b] = (col_ptr[c as usize] + up_off[t] + rank[6 * p + a % 6]) as u32;
                 }
             }
         }
