@@ -68,6 +68,24 @@ pub enum FlattenMode {
     Plan,
 }
 
+impl FlattenMode {
+    /// Parses `isometric` or `plan` (the names of the CLI and the problem configuration).
+    ///
+    /// # Errors
+    /// [`Error::UnknownName`] for any other name.
+    pub fn parse(name: &str) -> Result<Self> {
+        match name {
+            "isometric" => Ok(FlattenMode::Isometric),
+            "plan" => Ok(FlattenMode::Plan),
+            _ => Err(Error::UnknownName {
+                kind: "flatten mode".into(),
+                name: name.into(),
+                known: "isometric, plan".into(),
+            }),
+        }
+    }
+}
+
 /// Options of [`flatten`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FlattenOptions {

@@ -525,13 +525,10 @@ fn prepare_options(
     if let Some(n) = p.remesh_iterations {
         opts.remesh_iterations = n;
     }
-    opts.flatten.mode = match p.flatten_mode.as_deref() {
-        None | Some("isometric") => FlattenMode::Isometric,
-        Some("plan") => FlattenMode::Plan,
-        Some(other) => {
-            return Err(problem_error("prepare.flatten_mode", &format!("`{other}`: use \"isometric\" or \"plan\"")))
-        }
-    };
+    if let Some(mode) = &p.flatten_mode {
+        opts.flatten.mode = FlattenMode::parse(mode)
+            .map_err(|_| problem_error("prepare.flatten_mode", &format!("`{mode}`: use \"isometric\" or \"plan\"")))?;
+    }
     Ok(opts)
 }
 

@@ -98,17 +98,7 @@ pub fn run(args: Args) -> CliResult {
     if let Some(r) = args.remesh_length {
         prepare.remesh_length = (r > 0.0).then_some(r);
     }
-    prepare.flatten.mode = match args.flatten.as_str() {
-        "isometric" => FlattenMode::Isometric,
-        "plan" => FlattenMode::Plan,
-        other => {
-            return Err(Error::UnknownName {
-                kind: "flatten mode".into(),
-                name: other.into(),
-                known: "isometric, plan".into(),
-            })
-        }
-    };
+    prepare.flatten.mode = FlattenMode::parse(&args.flatten)?;
     let (surface, _) = Surface::prepare(&mesh, &prepare)?;
     let params = GridParams {
         angle_deg: args.angle,
