@@ -1,6 +1,10 @@
-//! Sparse assembly: DOF numbering (restrained DOFs eliminated), the upper-triangular CSC pattern of
-//! the stiffness matrix built once per topology, and a slot map so that every later assembly is a
-//! plain scatter of element matrices (no sorting).
+//! Sparse assembly: DOF numbering in elimination order (restrained DOFs eliminated), the
+//! lower-triangular CSC pattern of the stiffness matrix built once per topology, and a slot map so
+//! that every later assembly is a plain scatter of element matrices (no sorting).
+//!
+//! The fill-reducing ordering (AMD on the node graph, each node's DOFs kept together) is applied
+//! when the equations are numbered, so the matrix handed to the Cholesky factorisation is already
+//! in pivot order: no permuted copy of the values is made per factorisation.
 
 use super::element::{Element, Mat12};
 use super::model::Support;
@@ -8,36 +12,51 @@ use super::model::Support;
 /// Marker for a restrained DOF in [`DofMap::index`].
 pub(crate) const RESTRAINED: u32 = u32::MAX;
 
-/// Free-DOF numbering: node-major, six DOFs per node, restrained ones skipped.
+/// Free-DOF numbering in elimination order: nodes in fill-reducing order, each node's free DOFs
+/// consecutive and in `[ux, uy, uz, rx, ry, rz]` order, restrained ones skipped.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct DofMap {
     /// Equation number of node DOF `6 n + k`, or [`RESTRAINED`].
     pub index: Vec<u32>,
     /// Number of free DOFs.
     pub n_free: usize,
+    /// First equation of each node (meaningless for a node without free DOFs).
+    first: Vec<u32>,
+    /// Free DOFs of each node.
+    n_node_free: Vec<u8>,
+    /// Nodes with free DOFs in elimination order.
+    order: Vec<u32>,
+    /// Node adjacency (members), CSR, sorted, without the node itself.
+    adj_ptr: Vec<usize>,
+    adj_idx: Vec<u32>,
 }
 
 impl DofMap {
-    pub fn new(n_nodes: usize, supports: &[Support]) -> Self {
+    /// Numbers the free DOFs of `n_nodes` nodes joined by `elements`.
+    pub fn new(n_nodes: usize, supports: &[Support], elements: &[Element]) -> Self {
         let mut fixed = vec![false; 6 * n_nodes];
         for s in supports {
             for k in 0..6 {
                 fixed[6 * s.node as usize + k] |= s.fixed[k];
             }
         }
+        let n_node_free: Vec<u8> = fixed.chunks_exact(6).map(|f| f.iter().filter(|&&x| !x).count() as u8).collect();
+        let (adj_ptr, adj_idx) = node_adjacency(n_nodes, elements);
+        let order = node_ordering(&n_node_free, &adj_ptr, &adj_idx);
+        let mut index = vec![RESTRAINED; 6 * n_nodes];
+        let mut first = vec![0u32; n_nodes];
         let mut next = 0u32;
-        let index = fixed
-            .iter()
-            .map(|&f| {
-                if f {
-                    RESTRAINED
-                } else {
+        for &node in &order {
+            let node = node as usize;
+            first[node] = next;
+            for k in 0..6 {
+                if !fixed[6 * node + k] {
+                    index[6 * node + k] = next;
                     next += 1;
-                    next - 1
                 }
-            })
-            .collect();
-        DofMap { index, n_free: next as usize }
+            }
+        }
+        DofMap { index, n_free: next as usize, first, n_node_free, order, adj_ptr, adj_idx }
     }
 
     /// The 12 equation numbers of an element.
@@ -52,109 +71,179 @@ impl DofMap {
     }
 }
 
-/// Upper-triangular CSC pattern with, per element, the value slot of each of its 144 entries
-/// (`u32::MAX` for entries below the diagonal or on restrained DOFs), and a fill-reducing
-/// ordering computed on the node graph (AMD on the nodes, each node's DOFs kept together).
-///
-/// Built in O(nnz) from node adjacency: with node-major equation numbers, column `c` (DOF `k` of
-/// node `j`) holds the free DOFs of every neighbour `i < j` in ascending order, then those of `j`
-/// up to `c`, so an entry's slot is `col_ptr[c] + offset of node i in column c + rank of its DOF`.
+/// Sorted, deduplicated node adjacency of the members as CSR (no self loops).
+fn node_adjacency(n_nodes: usize, elements: &[Element]) -> (Vec<usize>, Vec<u32>) {
+    let mut ptr = vec![0usize; n_nodes + 1];
+    for e in elements {
+        ptr[e.nodes[0] as usize + 1] += 1;
+        ptr[e.nodes[1] as usize + 1] += 1;
+    }
+    for j in 0..n_nodes {
+        ptr[j + 1] += ptr[j];
+    }
+    let mut fill = ptr.clone();
+    let mut idx = vec![0u32; ptr[n_nodes]];
+    for e in elements {
+        let [a, b] = e.nodes;
+        idx[fill[a as usize]] = b;
+        fill[a as usize] += 1;
+        idx[fill[b as usize]] = a;
+        fill[b as usize] += 1;
+    }
+    // sort and deduplicate each row (several elements may join the same two nodes), compacting
+    let mut out_ptr = vec![0usize; n_nodes + 1];
+    let mut write = 0;
+    for j in 0..n_nodes {
+        let (lo, hi) = (ptr[j], ptr[j + 1]);
+        idx[lo..hi].sort_unstable();
+        let mut last = u32::MAX;
+        for r in lo..hi {
+            let v = idx[r];
+            if v != last && v as usize != j {
+                idx[write] = v;
+                write += 1;
+                last = v;
+            }
+        }
+        out_ptr[j + 1] = write;
+    }
+    idx.truncate(write);
+    (out_ptr, idx)
+}
+
+/// AMD (faer) on the graph of the nodes with free DOFs: the elimination order of those nodes.
+fn node_ordering(n_node_free: &[u8], adj_ptr: &[usize], adj_idx: &[u32]) -> Vec<u32> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::sparse::linalg::amd;
+    let active: Vec<u32> = (0..n_node_free.len() as u32).filter(|&n| n_node_free[n as usize] > 0).collect();
+    let mut local = vec![u32::MAX; n_node_free.len()];
+    for (i, &n) in active.iter().enumerate() {
+        local[n as usize] = i as u32;
+    }
+    // upper triangle with the diagonal, column by column
+    let m = active.len();
+    let mut col_ptr = Vec::with_capacity(m + 1);
+    let mut row = Vec::with_capacity(adj_idx.len() / 2 + m);
+    col_ptr.push(0usize);
+    for &n in &active {
+        let j = local[n as usize] as usize;
+        let mut column: Vec<usize> = adj_idx[adj_ptr[n as usize]..adj_ptr[n as usize + 1]]
+            .iter()
+            .map(|&i| local[i as usize])
+            .filter(|&i| i != u32::MAX && (i as usize) < j)
+            .map(|i| i as usize)
+            .collect();
+        column.sort_unstable();
+        row.extend(column);
+        row.push(j);
+        col_ptr.push(row.len());
+    }
+    let graph = faer::sparse::SymbolicSparseColMatRef::new_checked(m, m, &col_ptr, None, &row);
+    let (mut fwd, mut inv) = (vec![0usize; m], vec![0usize; m]);
+    let mut mem = MemBuffer::new(amd::order_scratch::<usize>(m, row.len()));
+    if amd::order(&mut fwd, &mut inv, graph, amd::Control::default(), MemStack::new(&mut mem)).is_err() {
+        // AMD only fails on allocation; the natural order is still a valid (slower) ordering
+        fwd = (0..m).collect();
+    }
+    fwd.iter().map(|&i| active[i]).collect()
+}
+
+/// Where an element's entries go: its 12 equation numbers and the offset that locates its
+/// off-diagonal node block (see [`Pattern`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ElementSlots {
+    dofs: [u32; 12],
+    cross: i64,
+}
+
+/// Lower-triangular CSC pattern. Column `c` (DOF `k` of node `q`) holds the DOFs `k..` of `q`
+/// (the diagonal first), then the free DOFs of every neighbour eliminated after `q`, in equation
+/// order. So entry `(r, c)`, `r >= c`, sits at `col_ptr[c] + r - c` when both DOFs belong to `q`,
+/// and at `col_ptr[c] + r - c + cross` when `r` belongs to a neighbour `p` of an element, with
+/// `cross = end(q) + (rows of the neighbours of q before p) - first(p)` per element.
+/// `upper_col_ptr` / `upper_row_idx` are the same structure stored as the upper triangle, which
+/// the symbolic analysis reads.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Pattern {
     pub n: usize,
     pub col_ptr: Vec<usize>,
     pub row_idx: Vec<usize>,
-    slots: Vec<u32>,
-    /// Fill-reducing permutation of the equations: `perm[new] = old`, `perm_inv[old] = new`.
-    pub perm: Vec<usize>,
-    pub perm_inv: Vec<usize>,
+    pub upper_col_ptr: Vec<usize>,
+    pub upper_row_idx: Vec<usize>,
+    element_slots: Vec<ElementSlots>,
 }
 
 impl Pattern {
     pub fn new(dofs: &DofMap, elements: &[Element]) -> Self {
         let n = dofs.n_free;
-        let nn = dofs.index.len() / 6;
-        // upper node neighbours (i <= j) of every node j, as CSR, sorted, j itself last
-        let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(2 * elements.len() + nn);
-        for e in elements {
-            let [a, b] = e.nodes;
-            pairs.push((a.max(b), a.min(b)));
-        }
-        pairs.extend((0..nn as u32).map(|j| (j, j)));
-        pairs.sort_unstable();
-        pairs.dedup();
-        let mut up_ptr = vec![0usize; nn + 1];
-        for &(j, _) in &pairs {
-            up_ptr[j as usize + 1] += 1;
-        }
+        let nn = dofs.first.len();
+        let nf = |i: u32| dofs.n_node_free[i as usize] as usize;
+        // free neighbours of each node in equation order, as CSR; `split[j]` = first one eliminated
+        // after j
+        let mut nb_ptr = vec![0usize; nn + 1];
+        let mut nb_idx = Vec::with_capacity(dofs.adj_idx.len());
+        let mut split = vec![0usize; nn];
         for j in 0..nn {
-            up_ptr[j + 1] += up_ptr[j];
-        }
-        let up_idx: Vec<u32> = pairs.iter().map(|p| p.1).collect();
-        let nfree: Vec<usize> =
-            (0..nn).map(|i| (0..6).filter(|&k| dofs.index[6 * i + k] != RESTRAINED).count()).collect();
-        // offset of neighbour block t within each column of node j
-        let mut up_off = vec![0usize; up_idx.len()];
-        for j in 0..nn {
-            let mut acc = 0;
-            for t in up_ptr[j]..up_ptr[j + 1] {
-                up_off[t] = acc;
-                acc += nfree[up_idx[t] as usize];
+            let start = nb_idx.len();
+            if nf(j as u32) > 0 {
+                nb_idx.extend(dofs.adj_idx[dofs.adj_ptr[j]..dofs.adj_ptr[j + 1]].iter().filter(|&&i| nf(i) > 0));
+                nb_idx[start..].sort_unstable_by_key(|&i| dofs.first[i as usize]);
             }
+            split[j] = start + nb_idx[start..].partition_point(|&i| dofs.first[i as usize] < dofs.first[j]);
+            nb_ptr[j + 1] = nb_idx.len();
         }
+        let rows_of = |list: &[u32]| list.iter().map(|&i| nf(i)).sum::<usize>();
+        let nnz: usize = (0..nn)
+            .map(|j| {
+                let m = nf(j as u32);
+                m * (m + 1) / 2 + m * rows_of(&nb_idx[split[j]..nb_ptr[j + 1]])
+            })
+            .sum();
         let mut col_ptr = vec![0usize; n + 1];
-        let mut row_idx = Vec::new();
-        for j in 0..nn {
-            let diag = up_ptr[j + 1] - 1;
-            for k in 0..6 {
-                let c = dofs.index[6 * j + k];
-                if c == RESTRAINED {
-                    continue;
+        let mut row_idx = Vec::with_capacity(nnz);
+        let mut upper_col_ptr = vec![0usize; n + 1];
+        let mut upper_row_idx = Vec::with_capacity(nnz);
+        for &j in &dofs.order {
+            let ju = j as usize;
+            let (f, m) = (dofs.first[ju] as usize, nf(j));
+            let (earlier, later) = (&nb_idx[nb_ptr[ju]..split[ju]], &nb_idx[split[ju]..nb_ptr[ju + 1]]);
+            for k in 0..m {
+                row_idx.extend(f + k..f + m);
+                for &i in later {
+                    let fi = dofs.first[i as usize] as usize;
+                    row_idx.extend(fi..fi + nf(i));
                 }
-                for &i in &up_idx[up_ptr[j]..diag] {
-                    let i = i as usize;
-                    row_idx.extend(
-                        (0..6).map(|ki| dofs.index[6 * i + ki]).filter(|&r| r != RESTRAINED).map(|r| r as usize),
-                    );
+                col_ptr[f + k + 1] = row_idx.len();
+                for &i in earlier {
+                    let fi = dofs.first[i as usize] as usize;
+                    upper_row_idx.extend(fi..fi + nf(i));
                 }
-                row_idx
-                    .extend((0..=k).map(|ki| dofs.index[6 * j + ki]).filter(|&r| r != RESTRAINED).map(|r| r as usize));
-                col_ptr[c as usize + 1] = row_idx.len();
+                upper_row_idx.extend(f..=f + k);
+                upper_col_ptr[f + k + 1] = upper_row_idx.len();
             }
         }
-        // rank[g]: free DOFs of g's node that come before DOF g (its row offset inside the node block).
-        let rank: Vec<usize> =
-            (0..6 * nn).map(|g| (0..g % 6).filter(|&k| dofs.index[6 * (g / 6) + k] != RESTRAINED).count()).collect();
-        let mut slots = vec![u32::MAX; elements.len() * 144];
-        for (e, el) in elements.iter().enumerate() {
-            let d = dofs.element_dofs(el);
-            // Position of node block (p, q) in column block q, for the four node pairs of the element
-            // (only pairs with p <= q are stored: the upper triangle).
-            let block = |p: u32, q: u32| -> Option<usize> {
-                let list = &up_idx[up_ptr[q as usize]..up_ptr[q as usize + 1]];
-                list.binary_search(&p).ok().map(|i| up_ptr[q as usize] + i)
-            };
-            let blocks = [
-                [block(el.nodes[0], el.nodes[0]), block(el.nodes[0], el.nodes[1])],
-                [block(el.nodes[1], el.nodes[0]), block(el.nodes[1], el.nodes[1])],
-            ];
-            for a in 0..12 {
-                for b in 0..12 {
-                    let (r, c) = (d[a], d[b]);
-                    if r == RESTRAINED || c == RESTRAINED || r > c {
-                        continue;
-                    }
-                    let p = el.nodes[a / 6] as usize;
-                    let t = blocks[a / 6][b / 6].expect("neighbour in the pattern");
-                    slots[e * 144 + a * 12 + b] = (col_ptr[c as usize] + up_off[t] + rank[6 * p + a % 6]) as u32;
-                }
-            }
-        }
-        let (perm, perm_inv) = node_ordering(dofs, nn, &up_ptr, &up_idx);
-        Pattern { n, col_ptr, row_idx, slots, perm, perm_inv }
+        let element_slots = elements
+            .iter()
+            .map(|el| {
+                let [a, b] = el.nodes;
+                let (fa, fb) = (dofs.first[a as usize] as i64, dofs.first[b as usize] as i64);
+                // the node eliminated first (q) and the one after it (p)
+                let (q, p, fq, fp) = if fa < fb { (a, b, fa, fb) } else { (b, a, fb, fa) };
+                let cross = if nf(a) > 0 && nf(b) > 0 {
+                    let list = &nb_idx[split[q as usize]..nb_ptr[q as usize + 1]];
+                    let t = list.iter().position(|&x| x == p).expect("neighbour in the pattern");
+                    let off = rows_of(&list[..t]);
+                    fq + nf(q) as i64 + off as i64 - fp
+                } else {
+                    0
+                };
+                ElementSlots { dofs: dofs.element_dofs(el), cross }
+            })
+            .collect();
+        Pattern { n, col_ptr, row_idx, upper_col_ptr, upper_row_idx, element_slots }
     }
 
-    /// Number of stored (upper-triangle) entries.
+    /// Number of stored (lower-triangle) entries.
     pub fn nnz(&self) -> usize {
         self.row_idx.len()
     }
@@ -162,22 +251,29 @@ impl Pattern {
     /// Sums the element matrices `matrix(e)` into the pattern's values.
     pub fn assemble(&self, n_elements: usize, mut matrix: impl FnMut(usize) -> Mat12) -> Vec<f64> {
         let mut values = vec![0.0; self.nnz()];
-        for e in 0..n_elements {
+        for (e, slots) in self.element_slots[..n_elements].iter().enumerate() {
             let k = matrix(e);
-            let slots = &self.slots[e * 144..(e + 1) * 144];
-            for a in 0..12 {
-                for b in 0..12 {
-                    let s = slots[a * 12 + b];
-                    if s != u32::MAX {
-                        values[s as usize] += k[a][b];
+            let d = &slots.dofs;
+            for cl in 0..12 {
+                let c = d[cl];
+                if c == RESTRAINED {
+                    continue;
+                }
+                let base = self.col_ptr[c as usize] as i64 - c as i64;
+                for rl in 0..12 {
+                    let r = d[rl];
+                    if r == RESTRAINED || r < c {
+                        continue;
                     }
+                    let cross = if rl / 6 == cl / 6 { 0 } else { slots.cross };
+                    values[(base + r as i64 + cross) as usize] += k[rl][cl];
                 }
             }
         }
         values
     }
 
-    /// `y = A x` for the symmetric matrix whose upper triangle is `values`.
+    /// `y = A x` for the symmetric matrix whose lower triangle is `values`.
     pub fn sym_mat_vec(&self, values: &[f64], x: &[f64], y: &mut [f64]) {
         y.iter_mut().for_each(|v| *v = 0.0);
         for j in 0..self.n {
@@ -195,32 +291,6 @@ impl Pattern {
             y[j] += acc;
         }
     }
-}
-
-/// AMD (faer) on the node graph, expanded to the equations node by node.
-fn node_ordering(dofs: &DofMap, nn: usize, up_ptr: &[usize], up_idx: &[u32]) -> (Vec<usize>, Vec<usize>) {
-    use faer::dyn_stack::{MemBuffer, MemStack};
-    use faer::sparse::linalg::amd;
-    let row: Vec<usize> = up_idx.iter().map(|&i| i as usize).collect();
-    let graph = faer::sparse::SymbolicSparseColMatRef::new_checked(nn, nn, up_ptr, None, &row);
-    let (mut fwd, mut inv) = (vec![0usize; nn], vec![0usize; nn]);
-    let mut mem = MemBuffer::new(amd::order_scratch::<usize>(nn, row.len()));
-    let ordered = amd::order(&mut fwd, &mut inv, graph, amd::Control::default(), MemStack::new(&mut mem));
-    if ordered.is_err() {
-        // AMD only fails on allocation; the natural order is still a valid (slower) ordering
-        fwd = (0..nn).collect();
-    }
-    let perm: Vec<usize> = fwd
-        .iter()
-        .flat_map(|&node| (0..6).map(move |k| dofs.index[6 * node + k]))
-        .filter(|&i| i != RESTRAINED)
-        .map(|i| i as usize)
-        .collect();
-    let mut perm_inv = vec![0; perm.len()];
-    for (new, &old) in perm.iter().enumerate() {
-        perm_inv[old] = new;
-    }
-    (perm, perm_inv)
 }
 
 #[cfg(test)]
@@ -241,7 +311,7 @@ mod tests {
             })
             .collect();
         let supports = [Support::hinged(0), Support { node: 3, fixed: [false, true, false, false, false, true] }];
-        let dofs = DofMap::new(4, &supports);
+        let dofs = DofMap::new(4, &supports, &elements);
         assert_eq!(dofs.n_free, 24 - 3 - 2);
         let pattern = Pattern::new(&dofs, &elements);
         let values = pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
@@ -261,7 +331,7 @@ mod tests {
         let mut from_pattern = vec![vec![0.0; n]; n];
         for j in 0..n {
             let rows = &pattern.row_idx[pattern.col_ptr[j]..pattern.col_ptr[j + 1]];
-            assert!(rows.windows(2).all(|w| w[0] < w[1]) && *rows.last().unwrap() == j);
+            assert!(rows.windows(2).all(|w| w[0] < w[1]) && rows[0] == j);
             for (off, &i) in rows.iter().enumerate() {
                 from_pattern[i][j] = values[pattern.col_ptr[j] + off];
                 from_pattern[j][i] = values[pattern.col_ptr[j] + off];
@@ -272,10 +342,24 @@ mod tests {
                 assert!((dense[i][j] - from_pattern[i][j]).abs() <= 1e-9 * dense[i][i].abs(), "({i}, {j})");
             }
         }
-        let mut seen = pattern.perm.clone();
+        // the upper structure is the transpose of the lower one
+        let mut upper = vec![Vec::new(); n];
+        for j in 0..n {
+            for &i in &pattern.row_idx[pattern.col_ptr[j]..pattern.col_ptr[j + 1]] {
+                upper[i].push(j);
+            }
+        }
+        for (j, rows) in upper.iter().enumerate() {
+            assert_eq!(&pattern.upper_row_idx[pattern.upper_col_ptr[j]..pattern.upper_col_ptr[j + 1]], &rows[..]);
+        }
+        // the equations are a permutation of the free DOFs, each node's DOFs consecutive
+        let mut seen: Vec<u32> = dofs.index.iter().copied().filter(|&i| i != RESTRAINED).collect();
         seen.sort_unstable();
-        assert_eq!(seen, (0..n).collect::<Vec<_>>());
-        assert!(pattern.perm.iter().enumerate().all(|(new, &old)| pattern.perm_inv[old] == new));
+        assert_eq!(seen, (0..n as u32).collect::<Vec<_>>());
+        for node in dofs.index.chunks_exact(6) {
+            let free: Vec<u32> = node.iter().copied().filter(|&i| i != RESTRAINED).collect();
+            assert!(free.windows(2).all(|w| w[1] == w[0] + 1));
+        }
         // the symmetric product agrees with the dense one
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
         let mut y = vec![0.0; n];

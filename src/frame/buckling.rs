@@ -103,10 +103,10 @@ impl PreparedFrame {
         }
         let (elements, owner, n_nodes) = subdivide(model, &self.elements, opts.subdivisions);
         let axial: Vec<f64> = owner.iter().map(|&m| static_result.member_forces[m][6]).collect();
-        let dofs = DofMap::new(n_nodes, &model.supports);
+        let dofs = DofMap::new(n_nodes, &model.supports, &elements);
         let pattern = Pattern::new(&dofs, &elements);
         let k_values = pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
-        let factor = Factor::new(Factor::analyse(&pattern)?, &pattern, &k_values, &dof_owners(&dofs))?;
+        let factor = Factor::new(Factor::analyse(&pattern)?, &pattern, k_values, &dof_owners(&dofs))?;
         // G = -Kg
         let g_values = pattern.assemble(elements.len(), |e| {
             let mut kg = elements[e].global_geometric(axial[e], opts.torsion);

@@ -175,10 +175,11 @@ pub fn analyze_frame(model: &FrameModel, buckling: &BucklingOptions) -> Result<F
 /// support and load errors.
 pub fn build_frame_model(mesh: &TriMesh, opts: &StructureOptions) -> Result<(FrameModel, Vec<PlacedSupport>)> {
     let unit = crate::error::ensure_positive("model_unit_m", opts.model_unit_m)?;
-    mesh.validate()?;
+    let (_, topology) = mesh.validate_with_topology()?;
     opts.section.properties()?;
     opts.material.validate()?;
-    let edges = mesh.edges();
+    // the topology's edges are the unique sorted `[a, b]`, `a < b`, of `TriMesh::edges`
+    let edges = &topology.edges;
     let webs: Vec<[f64; 3]> = match &opts.member_normals {
         Some(n) => {
             if n.len() != edges.len() {
@@ -227,7 +228,7 @@ pub fn build_frame_model(mesh: &TriMesh, opts: &StructureOptions) -> Result<(Fra
         Some(t) => crate::error::ensure_positive("support_tolerance", t)?,
         None => mean_length,
     };
-    let placed = supports::place_supports(mesh, &opts.supports, tolerance)?;
+    let placed = supports::place_supports_with_topology(mesh, &topology, &opts.supports, tolerance)?;
     let mut model = FrameModel {
         nodes: mesh.positions.iter().map(|p| [p.x * unit, p.y * unit, p.z * unit]).collect(),
         members,

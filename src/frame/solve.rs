@@ -8,7 +8,6 @@ use super::supports::check_rigid_body_restraint;
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky, SymbolicCholeskyRaw,
     SymmetricOrdering,
@@ -35,13 +34,15 @@ pub(crate) struct Factor {
     symbolic: Arc<SymbolicCholesky<usize>>,
     l_values: Vec<f64>,
     scale: Vec<f64>,
+    /// The scaled matrix `Ks` (lower triangle on the pattern), kept for residuals.
+    scaled: Vec<f64>,
 }
 
 impl Factor {
-    /// Symbolic analysis (AMD ordering) of `pattern`: done once per topology.
+    /// Symbolic analysis of `pattern` (already in elimination order): done once per topology.
     pub fn analyse(pattern: &Pattern) -> Result<Arc<SymbolicCholesky<usize>>> {
-        let sym = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, &pattern.col_ptr, None, &pattern.row_idx);
-        let perm = PermRef::new_checked(&pattern.perm, &pattern.perm_inv, pattern.n);
+        let (cp, ri) = (&pattern.upper_col_ptr, &pattern.upper_row_idx);
+        let sym = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, cp, None, ri);
         // Frame matrices come in dense 6 x 6 node blocks: the supernodal factorisation (dense kernels
         // on column blocks) beats the simplicial one already for a few hundred nodes (measured 4x on
         // the case-study grid), so it is forced rather than left to faer's flop-ratio heuristic.
@@ -49,25 +50,25 @@ impl Factor {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
         };
-        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Custom(perm), params).map(Arc::new).map_err(
-            |e| Error::SingularFrame { node: 0, dof: 0, reason: format!("symbolic factorisation failed: {e:?}") },
-        )
+        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).map(Arc::new).map_err(|e| {
+            Error::SingularFrame { node: 0, dof: 0, reason: format!("symbolic factorisation failed: {e:?}") }
+        })
     }
 
-    /// Numeric factorisation of the matrix with upper-triangle `values` on `pattern`.
+    /// Numeric factorisation of the matrix with lower-triangle `values` on `pattern`.
     /// `dof_owner[i]` = global node DOF `6 n + k` of equation `i`, for error messages.
     pub fn new(
         symbolic: Arc<SymbolicCholesky<usize>>,
         pattern: &Pattern,
-        values: &[f64],
+        mut values: Vec<f64>,
         dof_owner: &[usize],
     ) -> Result<Self> {
         let n = pattern.n;
         let mut diag = vec![0.0; n];
         for (j, d) in diag.iter_mut().enumerate() {
-            let last = pattern.col_ptr[j + 1] - 1;
-            debug_assert_eq!(pattern.row_idx[last], j);
-            *d = values[last];
+            let first = pattern.col_ptr[j];
+            debug_assert_eq!(pattern.row_idx[first], j);
+            *d = values[first];
         }
         let singular = |i: usize, reason: &str| Error::SingularFrame {
             node: dof_owner[i] / 6,
@@ -81,12 +82,12 @@ impl Factor {
             ));
         }
         let scale: Vec<f64> = diag.iter().map(|d| 1.0 / d.sqrt()).collect();
-        let mut scaled = values.to_vec();
         for j in 0..n {
             for p in pattern.col_ptr[j]..pattern.col_ptr[j + 1] {
-                scaled[p] *= scale[pattern.row_idx[p]] * scale[j];
+                values[p] *= scale[pattern.row_idx[p]] * scale[j];
             }
         }
+        let scaled = values;
         let a = SparseColMatRef::new(
             SymbolicSparseColMatRef::new_checked(n, n, &pattern.col_ptr, None, &pattern.row_idx),
             &scaled,
@@ -96,25 +97,21 @@ impl Factor {
         let result = symbolic.factorize_numeric_llt(
             &mut l_values,
             a,
-            Side::Upper,
+            Side::Lower,
             LltRegularization::default(),
             Par::Seq,
             MemStack::new(&mut mem),
             Default::default(),
         );
-        let perm_fwd: Vec<usize> = match symbolic.perm() {
-            Some(p) => p.arrays().0.to_vec(),
-            None => (0..n).collect(),
-        };
         let mechanism = "the stiffness matrix is singular there: a mechanism (check supports and connectivity)";
         if let Err(e) = result {
             let faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index } = e;
-            return Err(singular(perm_fwd[index.min(n - 1)], mechanism));
+            return Err(singular(index.min(n - 1), mechanism));
         }
-        let factor = Factor { symbolic, l_values, scale };
+        let factor = Factor { symbolic, l_values, scale, scaled };
         if let Some((i, _)) = factor.pivots().into_iter().enumerate().find(|&(_, d)| d.is_nan() || d <= PIVOT_TOLERANCE)
         {
-            return Err(singular(perm_fwd[i], mechanism));
+            return Err(singular(i, mechanism));
         }
         Ok(factor)
     }
@@ -161,6 +158,13 @@ impl Factor {
         for (r, s) in rhs.iter_mut().zip(&self.scale) {
             *r *= s;
         }
+    }
+
+    /// `y = K x` with the unscaled matrix `K = S^-1 Ks S^-1`.
+    pub fn mat_vec(&self, pattern: &Pattern, x: &[f64], y: &mut [f64]) {
+        let xs: Vec<f64> = x.iter().zip(&self.scale).map(|(v, s)| v / s).collect();
+        pattern.sym_mat_vec(&self.scaled, &xs, y);
+        y.iter_mut().zip(&self.scale).for_each(|(v, s)| *v /= s);
     }
 
     /// Non-zeros of L.
@@ -229,7 +233,6 @@ pub struct PreparedFrame {
     pub(crate) dofs: DofMap,
     pub(crate) pattern: Pattern,
     pub(crate) factor: Factor,
-    k_values: Vec<f64>,
     strength: Vec<Strength>,
 }
 
@@ -285,14 +288,14 @@ impl PreparedFrame {
         model.validate()?;
         check_rigid_body_restraint(model)?;
         let elements = model.elements()?;
-        let dofs = DofMap::new(model.nodes.len(), &model.supports);
+        let dofs = DofMap::new(model.nodes.len(), &model.supports, &elements);
         if dofs.n_free == 0 {
             return Err(Error::FrameModelInvalid { reason: "every DOF is restrained: nothing to analyse".into() });
         }
         let pattern = Pattern::new(&dofs, &elements);
         let symbolic = Factor::analyse(&pattern)?;
         let values = pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
-        let factor = Factor::new(symbolic, &pattern, &values, &dof_owners(&dofs))?;
+        let factor = Factor::new(symbolic, &pattern, values, &dof_owners(&dofs))?;
         Ok(PreparedFrame {
             nodes: model.nodes.clone(),
             topology: topology_of(model),
@@ -300,7 +303,6 @@ impl PreparedFrame {
             dofs,
             pattern,
             factor,
-            k_values: values,
             strength: strength(model)?,
         })
     }
@@ -322,8 +324,7 @@ impl PreparedFrame {
         let elements = model.elements()?;
         let values = self.pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
         let symbolic = self.factor.symbolic.clone();
-        self.factor = Factor::new(symbolic, &self.pattern, &values, &dof_owners(&self.dofs))?;
-        self.k_values = values;
+        self.factor = Factor::new(symbolic, &self.pattern, values, &dof_owners(&self.dofs))?;
         self.elements = elements;
         self.nodes = model.nodes.clone();
         self.strength = strength(model)?;
@@ -349,7 +350,7 @@ impl PreparedFrame {
         self.factor.solve(f);
         let mut ku = vec![0.0; f.len()];
         for _ in 0..3 {
-            self.pattern.sym_mat_vec(&self.k_values, f, &mut ku);
+            self.factor.mat_vec(&self.pattern, f, &mut ku);
             let mut r: Vec<f64> = rhs.iter().zip(&ku).map(|(a, b)| a - b).collect();
             let r_norm = r.iter().map(|v| v * v).sum::<f64>().sqrt();
             if r_norm.is_nan() || r_norm <= 1e-11 * f_norm {

@@ -3,7 +3,7 @@
 
 use super::model::{FrameModel, Support};
 use crate::error::{Error, Result};
-use crate::mesh::{Point, TriMesh};
+use crate::mesh::{Point, Topology, TriMesh};
 use nalgebra::{Matrix6, SymmetricEigen};
 use serde::Serialize;
 
@@ -113,7 +113,16 @@ pub struct PlacedSupport {
 /// [`Error::SupportConflict`] when two points snap to one node, [`Error::TooFewSupports`] for
 /// `auto:N` with N = 0 or more than the outer loop has nodes, mesh topology errors.
 pub fn place_supports(mesh: &TriMesh, spec: &SupportSpec, tolerance: f64) -> Result<Vec<PlacedSupport>> {
-    let topo = mesh.topology()?;
+    place_supports_with_topology(mesh, &mesh.topology()?, spec, tolerance)
+}
+
+/// [`place_supports`] with the mesh's [`Topology`] already built.
+pub(crate) fn place_supports_with_topology(
+    mesh: &TriMesh,
+    topo: &Topology,
+    spec: &SupportSpec,
+    tolerance: f64,
+) -> Result<Vec<PlacedSupport>> {
     let outer = topo.outer_loop(mesh).ok_or(Error::ClosedSurface)?;
     let placed = match spec {
         SupportSpec::Auto(n) => {

@@ -258,6 +258,14 @@ impl TriMesh {
     /// # Errors
     /// The first problem found, in the order listed, naming the vertex or face.
     pub fn validate(&self) -> Result<MeshInfo> {
+        validate::validate(self).map(|(info, _)| info)
+    }
+
+    /// [`TriMesh::validate`], also returning the [`Topology`] it built (saves building it again).
+    ///
+    /// # Errors
+    /// As [`TriMesh::validate`].
+    pub fn validate_with_topology(&self) -> Result<(MeshInfo, Topology)> {
         validate::validate(self)
     }
 }

@@ -178,7 +178,7 @@ impl Topology {
         (label, count)
     }
 
-    fn trace_boundary_loops(&self, mesh: &TriMesh) -> Result<Vec<Vec<u32>>> {
+    pub(super) fn trace_boundary_loops(&self, mesh: &TriMesh) -> Result<Vec<Vec<u32>>> {
         // Directed boundary half-edges a -> b in face orientation, as a "next" map from a.
         let nv = mesh.n_vertices();
         let mut next = vec![u32::MAX; nv];

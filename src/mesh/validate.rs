@@ -53,7 +53,7 @@ pub(super) fn check_indices(mesh: &TriMesh) -> Result<()> {
     Ok(())
 }
 
-pub(super) fn validate(mesh: &TriMesh) -> Result<MeshInfo> {
+pub(super) fn validate(mesh: &TriMesh) -> Result<(MeshInfo, Topology)> {
     if mesh.n_vertices() == 0 || mesh.n_faces() == 0 {
         return Err(Error::EmptyMesh { vertices: mesh.n_vertices(), faces: mesh.n_faces() });
     }
@@ -87,10 +87,10 @@ pub(super) fn validate(mesh: &TriMesh) -> Result<MeshInfo> {
     if let Some(w) = keyed.windows(2).find(|w| w[0].0 == w[1].0) {
         return Err(Error::DuplicateFace { first: w[0].1, second: w[1].1 });
     }
-    let topo = Topology::adjacency(mesh)?;
+    let mut topo = Topology::adjacency(mesh)?;
     check_vertex_fans(mesh, &topo)?;
     check_orientation(mesh, &topo)?;
-    let topo = Topology::new(mesh)?;
+    topo.boundary_loops = topo.trace_boundary_loops(mesh)?;
     if topo.boundary_loops.is_empty() {
         return Err(Error::ClosedSurface);
     }
@@ -99,7 +99,7 @@ pub(super) fn validate(mesh: &TriMesh) -> Result<MeshInfo> {
         let face = labels.iter().position(|&l| l == 1).unwrap_or(0);
         return Err(Error::MultipleComponents { components, face });
     }
-    Ok(summarize(mesh, &topo, bbox))
+    Ok((summarize(mesh, &topo, bbox), topo))
 }
 
 fn summarize(mesh: &TriMesh, topo: &Topology, bbox: Aabb) -> MeshInfo {
