@@ -178,6 +178,49 @@ fn euler_column_buckling() {
     assert!(rel(t.factors[0], torsional) < 1e-6, "{} vs {torsional}", t.factors[0]);
 }
 
+/// Buckling with `s` subdivisions (interior nodes condensed onto the static factor) must equal
+/// buckling of the explicitly subdivided model with one element per member.
+#[test]
+fn subdivided_buckling_equals_the_explicitly_subdivided_model() {
+    let (mesh, opts) = case_study_options();
+    let (model, _) = build_frame_model(mesh, &opts).unwrap();
+    for parts in [2usize, 3] {
+        let mut split = model.clone();
+        split.members.clear();
+        for m in &model.members {
+            let [a, b] = m.nodes.map(|n| model.nodes[n as usize]);
+            let mut prev = m.nodes[0];
+            for t in 1..=parts {
+                let end = if t == parts {
+                    m.nodes[1]
+                } else {
+                    let f = t as f64 / parts as f64;
+                    split.nodes.push(std::array::from_fn(|k| a[k] + f * (b[k] - a[k])));
+                    split.nodes.len() as u32 - 1
+                };
+                split.members.push(Member { nodes: [prev, end], ..*m });
+                prev = end;
+            }
+        }
+        let modes = 4;
+        let implicit = BucklingOptions { modes, subdivisions: parts, ..Default::default() };
+        let explicit = BucklingOptions { modes, subdivisions: 1, ..Default::default() };
+        let a = analyze_frame(&model, &implicit).unwrap().buckling.unwrap();
+        let b = analyze_frame(&split, &explicit).unwrap().buckling.unwrap();
+        assert_eq!(a.n_dofs, b.n_dofs);
+        assert_eq!(a.factors.len(), modes);
+        for (x, y) in a.factors.iter().zip(&b.factors) {
+            assert!(rel(*x, *y) < 1e-8, "{parts} parts: {x} vs {y}");
+        }
+        // the same first mode (up to sign, which both normalise to a largest translation of +1),
+        // at the original nodes and at the interior nodes (both list them member by member)
+        let (ma, mb) = (&a.modes[0], &b.modes[0]);
+        assert_eq!(ma.len(), mb.len());
+        let worst = ma.iter().zip(mb).flat_map(|(p, q)| (0..3).map(move |k| (p[k] - q[k]).abs())).fold(0.0, f64::max);
+        assert!(worst < 1e-5, "{parts} parts: mode difference {worst}");
+    }
+}
+
 #[test]
 fn tension_only_model_has_no_positive_buckling_factor() {
     let mut m = column(4.0, 2);

@@ -9,14 +9,17 @@
 //! `K^-1 (-Kg)`, which is self-adjoint in the K inner product: its largest positive eigenvalues
 //! `mu = 1 / lambda` are the wanted lowest positive buckling factors (Ericsson & Ruhe, *The spectral
 //! transformation Lanczos method*, Math. Comp. 35 (1980); here with shift 0). Every step costs one
-//! sparse Cholesky solve with the factor of K. Ritz pairs are accepted when the residual bound
+//! solve with the subdivided K, done by block elimination of the interior nodes onto the static
+//! analysis's factor (see `Subdivided`), and one element-by-element Kg product. Ritz pairs are accepted when the residual bound
 //! `beta_m |s_m| <= 1e-7 |mu|` (the Ritz value is then accurate to about the square of that).
 
-use super::assemble::{DofMap, Pattern, RESTRAINED};
+use super::assemble::{DofMap, RESTRAINED};
 use super::element::{Element, KgTorsion};
 use super::model::FrameModel;
-use super::solve::{dof_owners, CaseResult, Factor, PreparedFrame};
+use super::solve::{CaseResult, PreparedFrame};
 use crate::error::{Error, Result};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::Serialize;
 
@@ -62,27 +65,200 @@ pub struct BucklingResult {
     pub lanczos_steps: usize,
 }
 
-/// The subdivided element set and its node count.
-fn subdivide(model: &FrameModel, elements: &[Element], parts: usize) -> (Vec<Element>, Vec<usize>, usize) {
-    let mut next = model.nodes.len() as u32;
-    let mut out = Vec::with_capacity(elements.len() * parts);
-    let mut owner = Vec::with_capacity(elements.len() * parts);
-    for (m, e) in elements.iter().enumerate() {
-        let k = if e.truss { 1 } else { parts };
-        let mut prev = e.nodes[0];
-        for s in 0..k {
-            let end = if s + 1 == k {
-                e.nodes[1]
-            } else {
-                next += 1;
-                next - 1
+/// The subdivided model seen from the prepared (unsubdivided) one.
+///
+/// Each beam member of length `L` becomes a chain of `s` identical elements of length `L / s`
+/// with `s - 1` interior nodes. The interior DOFs of a member couple only to each other and to its
+/// two end nodes, so `K_sub^-1` is applied by block elimination: with `K_mm` the member's interior
+/// block and `K_me` its coupling to the end DOFs,
+/// `u_e = S^-1 (x_e - K_em K_mm^-1 x_m)`, `u_m = K_mm^-1 (x_m - K_me u_e)`, where the Schur
+/// complement `S = K_ee - K_em K_mm^-1 K_me` is exactly the unsubdivided stiffness: cubic Hermite
+/// elements reproduce the homogeneous Euler-Bernoulli solution, so condensing the interior nodes
+/// of a chain gives back the single element (the static condensation argument of McGuire,
+/// Gallagher & Ziemian, *Matrix Structural Analysis*, 2nd ed., sec. 6.3). `S` is therefore the
+/// static analysis's factor, reused: no second factorisation.
+struct Subdivided<'a> {
+    frame: &'a PreparedFrame,
+    /// Elements per beam member.
+    parts: usize,
+    /// Free DOFs of the unsubdivided model (the interior DOFs follow them).
+    n_end: usize,
+    /// Per beam member: its index, the Cholesky factor of `K_mm` (`6 (s - 1)` square, column
+    /// major, lower), and the 6 x 6 coupling blocks of a sub-element `[[A, B], [B^T, C]]`: `B`.
+    chains: Vec<Chain>,
+    /// Sub-elements with their 12 equation numbers and axial force (N).
+    sub_elements: Vec<(Element, [u32; 12], f64)>,
+}
+
+struct Chain {
+    /// The inverse of the interior block `K_mm` (`6 (s - 1)` square, row major).
+    inv: Vec<f64>,
+    /// Coupling block `B` (rows: the first node of a sub-element, columns: the second), row major.
+    b: [[f64; 6]; 6],
+    /// Equation numbers of the member's end nodes (`RESTRAINED` for supported DOFs).
+    ends: [u32; 12],
+    /// First interior equation.
+    first: usize,
+}
+
+impl<'a> Subdivided<'a> {
+    fn new(frame: &'a PreparedFrame, axial: &[f64], parts: usize) -> Result<Self> {
+        let n_end = frame.dofs.n_free;
+        let mut chains = Vec::new();
+        let mut sub_elements = Vec::with_capacity(frame.elements.len() * parts);
+        let mut next = n_end;
+        for (e, &n_axial) in frame.elements.iter().zip(axial) {
+            let ends = frame.dofs.element_dofs(e);
+            if e.truss || parts == 1 {
+                sub_elements.push((*e, ends, n_axial));
+                continue;
+            }
+            let sub = Element { length: e.length / parts as f64, ..*e };
+            let k = sub.global_stiffness();
+            let m = 6 * (parts - 1);
+            // K_mm: block tridiagonal, diagonal C + A, off-diagonal B (node t, node t + 1)
+            let mut kmm = vec![0.0; m * m];
+            for t in 0..parts - 1 {
+                for r in 0..6 {
+                    for c in 0..6 {
+                        kmm[(6 * t + c) * m + 6 * t + r] = k[6 + r][6 + c] + k[r][c];
+                        if t + 1 < parts - 1 {
+                            kmm[(6 * t + 6 + c) * m + 6 * t + r] = k[r][6 + c];
+                            kmm[(6 * t + c) * m + 6 * t + 6 + r] = k[6 + r][c];
+                        }
+                    }
+                }
+            }
+            let inv = inverse_spd(kmm, m).ok_or(Error::SingularFrame {
+                node: e.nodes[0] as usize,
+                dof: 0,
+                reason: "a subdivided member's interior stiffness is not positive definite".into(),
+            })?;
+            let b: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| k[r][6 + c]));
+            // sub-element equations: end i, interior nodes, end j
+            let node_dofs = |t: usize| -> [u32; 6] {
+                if t == 0 {
+                    std::array::from_fn(|q| ends[q])
+                } else if t == parts {
+                    std::array::from_fn(|q| ends[6 + q])
+                } else {
+                    std::array::from_fn(|q| (next + 6 * (t - 1) + q) as u32)
+                }
             };
-            out.push(Element { nodes: [prev, end], length: e.length / k as f64, ..*e });
-            owner.push(m);
-            prev = end;
+            for t in 0..parts {
+                let (di, dj) = (node_dofs(t), node_dofs(t + 1));
+                let d: [u32; 12] = std::array::from_fn(|q| if q < 6 { di[q] } else { dj[q - 6] });
+                sub_elements.push((Element { nodes: [0, 0], ..sub }, d, n_axial));
+            }
+            chains.push(Chain { inv, b, ends, first: next });
+            next += m;
+        }
+        Ok(Subdivided { frame, parts, n_end, chains, sub_elements })
+    }
+
+    fn n(&self) -> usize {
+        self.n_end + self.chains.len() * 6 * (self.parts - 1)
+    }
+
+    /// `x = K_sub^-1 x` in place.
+    fn solve(&self, x: &mut [f64]) {
+        let m = 6 * (self.parts - 1);
+        let (xe, xm) = x.split_at_mut(self.n_end);
+        let mut be = xe.to_vec();
+        let mut w = vec![0.0; m];
+        for ch in &self.chains {
+            let y = &mut xm[ch.first - self.n_end..ch.first - self.n_end + m];
+            w.copy_from_slice(y);
+            mat_vec_into(&ch.inv, m, &w, y);
+            // b_e -= K_em y: end i gets B y_first, end j gets B^T y_last
+            for r in 0..6 {
+                let (mut fi, mut fj) = (0.0, 0.0);
+                for c in 0..6 {
+                    fi += ch.b[r][c] * y[c];
+                    fj += ch.b[c][r] * y[m - 6 + c];
+                }
+                if ch.ends[r] != RESTRAINED {
+                    be[ch.ends[r] as usize] -= fi;
+                }
+                if ch.ends[6 + r] != RESTRAINED {
+                    be[ch.ends[6 + r] as usize] -= fj;
+                }
+            }
+        }
+        self.frame.factor.solve(&mut be);
+        xe.copy_from_slice(&be);
+        let mut t = vec![0.0; m];
+        for ch in &self.chains {
+            // u_m = y - K_mm^-1 K_me u_e; K_me u_e: first interior node B^T u_i, last B u_j
+            w.iter_mut().for_each(|v| *v = 0.0);
+            let u = |q: usize| if ch.ends[q] == RESTRAINED { 0.0 } else { be[ch.ends[q] as usize] };
+            for r in 0..6 {
+                for c in 0..6 {
+                    w[r] += ch.b[c][r] * u(c);
+                    w[m - 6 + r] += ch.b[r][c] * u(6 + c);
+                }
+            }
+            mat_vec_into(&ch.inv, m, &w, &mut t);
+            let y = &mut xm[ch.first - self.n_end..ch.first - self.n_end + m];
+            y.iter_mut().zip(&t).for_each(|(a, b)| *a -= b);
         }
     }
-    (out, owner, next as usize)
+
+    /// `y = G x` with `G = -Kg`, element by element.
+    fn g_product(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        for (e, d, n) in &self.sub_elements {
+            let ug: [f64; 12] = std::array::from_fn(|q| if d[q] == RESTRAINED { 0.0 } else { x[d[q] as usize] });
+            let f = e.geometric_product(*n, torsion, &ug);
+            for q in 0..12 {
+                if d[q] != RESTRAINED {
+                    y[d[q] as usize] -= f[q];
+                }
+            }
+        }
+    }
+}
+
+/// The inverse of a symmetric positive definite `m x m` matrix (column major) by Cholesky, row
+/// major; `None` when it is not positive definite.
+fn inverse_spd(mut a: Vec<f64>, m: usize) -> Option<Vec<f64>> {
+    for j in 0..m {
+        let d = a[j * m + j] - (0..j).map(|k| a[k * m + j] * a[k * m + j]).sum::<f64>();
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        let d = d.sqrt();
+        a[j * m + j] = d;
+        for i in j + 1..m {
+            let v = a[j * m + i] - (0..j).map(|k| a[k * m + i] * a[k * m + j]).sum::<f64>();
+            a[j * m + i] = v / d;
+        }
+    }
+    // solve L L^T X = I column by column (X is symmetric, so its columns are its rows)
+    let mut inv = vec![0.0; m * m];
+    for (col, x) in inv.chunks_exact_mut(m).enumerate() {
+        x[col] = 1.0;
+        for j in 0..m {
+            x[j] /= a[j * m + j];
+            for i in j + 1..m {
+                x[i] -= a[j * m + i] * x[j];
+            }
+        }
+        for j in (0..m).rev() {
+            for i in j + 1..m {
+                x[j] -= a[j * m + i] * x[i];
+            }
+            x[j] /= a[j * m + j];
+        }
+    }
+    Some(inv)
+}
+
+/// `y = M x` for a row-major `m x m` matrix.
+fn mat_vec_into(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
+    for (yi, row) in y.iter_mut().zip(mat.chunks_exact(m)) {
+        *yi = row.iter().zip(x).map(|(a, b)| a * b).sum();
+    }
 }
 
 impl PreparedFrame {
@@ -101,23 +277,21 @@ impl PreparedFrame {
         if opts.subdivisions == 0 {
             return Err(Error::invalid("buckling subdivisions", "must be >= 1"));
         }
-        let (elements, owner, n_nodes) = subdivide(model, &self.elements, opts.subdivisions);
-        let axial: Vec<f64> = owner.iter().map(|&m| static_result.member_forces[m][6]).collect();
-        let dofs = DofMap::new(n_nodes, &model.supports, &elements);
-        let pattern = Pattern::new(&dofs, &elements);
-        let k_values = pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
-        let factor = Factor::new(Factor::analyse(&pattern)?, &pattern, k_values, &dof_owners(&dofs))?;
-        // G = -Kg
-        let g_values = pattern.assemble(elements.len(), |e| {
-            let mut kg = elements[e].global_geometric(axial[e], opts.torsion);
-            kg.iter_mut().flatten().for_each(|v| *v = -*v);
-            kg
-        });
-        let mut result = lanczos(&pattern, &g_values, &factor, opts.modes);
-        let mut shapes = Vec::with_capacity(result.vectors.len());
-        for v in &result.vectors {
-            shapes.push(mode_shape(&dofs, v, n_nodes));
-        }
+        let axial: Vec<f64> = static_result.member_forces.iter().map(|f| f[6]).collect();
+        let sub = Subdivided::new(self, &axial, opts.subdivisions)?;
+        let n = sub.n();
+        let mut result = lanczos(
+            n,
+            |x: &mut [f64]| sub.solve(x),
+            |x: &[f64], y: &mut [f64]| sub.g_product(opts.torsion, x, y),
+            opts.modes,
+        );
+        let n_interior = sub.chains.len() * (opts.subdivisions - 1);
+        let shapes: Vec<Vec<[f64; 6]>> = result
+            .vectors
+            .iter()
+            .map(|v| mode_shape(&self.dofs, sub.n_end, v, model.nodes.len(), n_interior))
+            .collect();
         if opts.modes > 0 && result.mu.is_empty() && result.any_positive {
             return Err(Error::BucklingNotConverged { requested: opts.modes, steps: result.steps });
         }
@@ -129,20 +303,25 @@ impl PreparedFrame {
             modes: shapes,
             subdivisions: opts.subdivisions,
             torsion: opts.torsion,
-            n_dofs: dofs.n_free,
+            n_dofs: n,
             lanczos_steps: result.steps,
         })
     }
 }
 
-fn mode_shape(dofs: &DofMap, v: &[f64], n_nodes: usize) -> Vec<[f64; 6]> {
-    let mut shape = vec![[0.0; 6]; n_nodes];
-    for (n, s) in shape.iter_mut().enumerate() {
+/// Mode shape at the model's nodes (from `dofs`) and then at the interior nodes (equations
+/// `n_end + 6 t + k`), scaled to a largest translation of +1.
+fn mode_shape(dofs: &DofMap, n_end: usize, v: &[f64], n_nodes: usize, n_interior: usize) -> Vec<[f64; 6]> {
+    let mut shape = vec![[0.0; 6]; n_nodes + n_interior];
+    for (n, s) in shape[..n_nodes].iter_mut().enumerate() {
         for (sk, &i) in s.iter_mut().zip(&dofs.index[6 * n..6 * n + 6]) {
             if i != RESTRAINED {
                 *sk = v[i as usize];
             }
         }
+    }
+    for (t, s) in shape[n_nodes..].iter_mut().enumerate() {
+        s.copy_from_slice(&v[n_end + 6 * t..n_end + 6 * t + 6]);
     }
     let (mut big, mut sign) = (0.0, 1.0);
     for s in &shape {
@@ -188,58 +367,60 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-fn lanczos(pattern: &Pattern, g: &[f64], factor: &Factor, wanted: usize) -> Lanczos {
-    let n = pattern.n;
+fn lanczos(n: usize, solve: impl Fn(&mut [f64]), g_product: impl Fn(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
     let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
     if wanted == 0 || n == 0 {
         return out;
     }
     let m_max = n.min(40 + 12 * wanted);
-    // Lanczos vectors q_i and their products K q_i (tracked, so that no K product is needed)
-    let mut q: Vec<Vec<f64>> = Vec::with_capacity(m_max);
-    let mut kq: Vec<Vec<f64>> = Vec::with_capacity(m_max);
+    // Lanczos vectors q_i and their products K q_i (tracked, so that no K product is needed),
+    // stored as the columns of two column-major n x m blocks for the Gram-Schmidt products
+    let mut q: Vec<f64> = Vec::with_capacity(n * m_max.min(64));
+    let mut kq: Vec<f64> = Vec::with_capacity(n * m_max.min(64));
+    let col = |i: usize| i * n..(i + 1) * n;
     let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
     // q1 = K^-1 p / |.|_K
     let mut r = start_vector(n);
     let p = r.clone();
-    factor.solve(&mut r);
+    solve(&mut r);
     let b0 = dot(&r, &p).sqrt();
-    q.push(r.iter().map(|v| v / b0).collect());
-    kq.push(p.iter().map(|v| v / b0).collect());
+    q.extend(r.iter().map(|v| v / b0));
+    kq.extend(p.iter().map(|v| v / b0));
     let mut gq = vec![0.0; n];
-    let mut coef = Vec::with_capacity(m_max);
+    let mut coef = vec![0.0; m_max];
     loop {
-        let j = q.len() - 1;
-        pattern.sym_mat_vec(g, &q[j], &mut gq);
+        let m = q.len() / n;
+        let j = m - 1;
+        g_product(&q[col(j)], &mut gq);
         let mut r = gq.clone();
-        factor.solve(&mut r);
+        solve(&mut r);
         let mut kr = gq.clone();
         out.steps += 1;
-        alpha.push(dot(&q[j], &gq));
+        alpha.push(dot(&q[col(j)], &gq));
         // three-term recurrence, then full reorthogonalisation in the K inner product (classical
         // Gram-Schmidt; a second pass only when the first removed much, Kahan's "twice is enough")
         let a = alpha[j];
-        r.iter_mut().zip(&q[j]).for_each(|(x, y)| *x -= a * y);
-        kr.iter_mut().zip(&kq[j]).for_each(|(x, y)| *x -= a * y);
+        r.iter_mut().zip(&q[col(j)]).for_each(|(x, y)| *x -= a * y);
+        kr.iter_mut().zip(&kq[col(j)]).for_each(|(x, y)| *x -= a * y);
         if j > 0 {
             let bp = beta[j - 1];
-            r.iter_mut().zip(&q[j - 1]).for_each(|(x, y)| *x -= bp * y);
-            kr.iter_mut().zip(&kq[j - 1]).for_each(|(x, y)| *x -= bp * y);
+            r.iter_mut().zip(&q[col(j - 1)]).for_each(|(x, y)| *x -= bp * y);
+            kr.iter_mut().zip(&kq[col(j - 1)]).for_each(|(x, y)| *x -= bp * y);
         }
+        let qm = MatRef::from_column_major_slice(&q, n, m);
+        let kqm = MatRef::from_column_major_slice(&kq, n, m);
         for _ in 0..2 {
             let before = dot(&r, &kr);
-            coef.clear();
-            coef.extend(q.iter().map(|qi| dot(qi, &kr)));
-            for ((qi, kqi), &c) in q.iter().zip(&kq).zip(&coef) {
-                r.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
-                kr.iter_mut().zip(kqi).for_each(|(x, y)| *x -= c * y);
-            }
+            let c = MatMut::from_column_major_slice_mut(&mut coef[..m], m, 1);
+            matmul(c, Accum::Replace, qm.transpose(), MatRef::from_column_major_slice(&kr, n, 1), 1.0, Par::Seq);
+            let c = MatRef::from_column_major_slice(&coef[..m], m, 1);
+            matmul(MatMut::from_column_major_slice_mut(&mut r, n, 1), Accum::Add, qm, c, -1.0, Par::Seq);
+            matmul(MatMut::from_column_major_slice_mut(&mut kr, n, 1), Accum::Add, kqm, c, -1.0, Par::Seq);
             if dot(&r, &kr) > 0.5 * before {
                 break;
             }
         }
         let b = dot(&r, &kr).max(0.0).sqrt();
-        let m = q.len();
         let breakdown = b.is_nan() || b <= 1e-12 * alpha.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         let check = (m >= (2 * wanted + 10).min(m_max) && m % 2 == 0) || m == m_max || breakdown;
         if check {
@@ -274,9 +455,9 @@ fn lanczos(pattern: &Pattern, g: &[f64], factor: &Factor, wanted: usize) -> Lanc
                         break;
                     }
                     let mut v = vec![0.0; n];
-                    for (l, ql) in q.iter().enumerate() {
+                    for l in 0..m {
                         let s = eig.eigenvectors[(l, i)];
-                        v.iter_mut().zip(ql).for_each(|(a, b)| *a += s * b);
+                        v.iter_mut().zip(&q[col(l)]).for_each(|(a, b)| *a += s * b);
                     }
                     out.mu.push(eig.eigenvalues[i]);
                     out.vectors.push(v);
@@ -287,7 +468,7 @@ fn lanczos(pattern: &Pattern, g: &[f64], factor: &Factor, wanted: usize) -> Lanc
         beta.push(b);
         r.iter_mut().for_each(|v| *v /= b);
         kr.iter_mut().for_each(|v| *v /= b);
-        q.push(r);
-        kq.push(kr);
+        q.extend_from_slice(&r);
+        kq.extend_from_slice(&kr);
     }
 }

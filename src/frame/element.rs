@@ -204,6 +204,44 @@ impl Element {
         k
     }
 
+    /// `Kg u` for global element displacements `ug`, without forming the 12 x 12 matrix: the
+    /// same terms as [`Element::global_geometric`], applied in local axes (the local geometric
+    /// stiffness has 32 to 36 non-zeros, so this is several times cheaper than a dense product).
+    pub fn geometric_product(&self, n: f64, torsion: KgTorsion, ug: &[f64; 12]) -> [f64; 12] {
+        let d = self.to_local(ug);
+        let l = self.length;
+        let mut f = [0.0; 12];
+        for a in 0..2 {
+            for b in 0..2 {
+                let s = if a == b { 1.0 } else { -1.0 };
+                let (ra, rb) = (6 * a, 6 * b);
+                if self.truss {
+                    f[ra + 1] += s * n / l * d[rb + 1];
+                    f[ra + 2] += s * n / l * d[rb + 2];
+                    continue;
+                }
+                let (ca, cb) = (if a == 0 { 1.0 } else { -1.0 }, if b == 0 { 1.0 } else { -1.0 });
+                let t = s * 1.2 * n / l;
+                f[ra + 1] += t * d[rb + 1];
+                f[ra + 2] += t * d[rb + 2];
+                let c = n / 10.0;
+                // translation rows, rotation columns: ca c (y z^T - z y^T)
+                f[ra + 1] += ca * c * d[rb + 5];
+                f[ra + 2] -= ca * c * d[rb + 4];
+                // rotation rows, translation columns: cb c (z y^T - y z^T)
+                f[ra + 5] += cb * c * d[rb + 1];
+                f[ra + 4] -= cb * c * d[rb + 2];
+                let r = if a == b { 2.0 * n * l / 15.0 } else { -n * l / 30.0 };
+                f[ra + 4] += r * d[rb + 4];
+                f[ra + 5] += r * d[rb + 5];
+                if torsion == KgTorsion::PolarRadius {
+                    f[ra + 3] += s * n * self.ip_over_a / l * d[rb + 3];
+                }
+            }
+        }
+        self.to_global(&f)
+    }
+
     /// Global element displacements (12) to local axes.
     pub fn to_local(&self, ug: &[f64; 12]) -> [f64; 12] {
         let mut d = [0.0; 12];
@@ -380,6 +418,22 @@ mod tests {
             &transform(&r, &id.global_geometric(n, KgTorsion::PolarRadius)),
         );
         assert!(d < 1e-12 * m, "{d} vs {m}");
+    }
+
+    #[test]
+    fn geometric_product_equals_the_dense_matrix() {
+        for truss in [false, true] {
+            let mut e = element([0.3, -0.2, 0.1], [2.1, 0.9, 0.7], [0.1, 0.3, 1.0]);
+            e.truss = truss;
+            let u: [f64; 12] = std::array::from_fn(|i| ((i * 7 + 3) as f64 * 0.61).sin());
+            for torsion in [KgTorsion::Omit, KgTorsion::PolarRadius] {
+                let dense = mat_vec(&e.global_geometric(-3.7e5, torsion), &u);
+                let fast = e.geometric_product(-3.7e5, torsion, &u);
+                for i in 0..12 {
+                    assert!((dense[i] - fast[i]).abs() <= 1e-9 * dense.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+                }
+            }
+        }
     }
 
     #[test]
