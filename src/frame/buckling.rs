@@ -10,8 +10,9 @@
 //! `mu = 1 / lambda` are the wanted lowest positive buckling factors (Ericsson & Ruhe, *The spectral
 //! transformation Lanczos method*, Math. Comp. 35 (1980); here with shift 0). Every step costs one
 //! solve with the subdivided K, done by block elimination of the interior nodes onto the static
-//! analysis's factor (see `Subdivided`), and one element-by-element Kg product. Ritz pairs are accepted when the residual bound
-//! `beta_m |s_m| <= 1e-7 |mu|` (the Ritz value is then accurate to about the square of that).
+//! analysis's factor (see `Subdivided`), and one element-by-element Kg product. Ritz pairs are
+//! accepted when the residual bound `beta_m |s_m| <= 1e-7 |mu|` (the Ritz value is then accurate
+//! to about the square of that).
 
 use super::assemble::{DofMap, RESTRAINED};
 use super::element::{Element, KgTorsion};
