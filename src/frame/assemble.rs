@@ -161,15 +161,20 @@ struct ElementSlots {
 /// order. So entry `(r, c)`, `r >= c`, sits at `col_ptr[c] + r - c` when both DOFs belong to `q`,
 /// and at `col_ptr[c] + r - c + cross` when `r` belongs to a neighbour `p` of an element, with
 /// `cross = end(q) + (rows of the neighbours of q before p) - first(p)` per element.
-/// `upper_col_ptr` / `upper_row_idx` are the same structure stored as the upper triangle, which
-/// the symbolic analysis reads.
+///
+/// `symbolic_col_ptr` / `symbolic_row_idx` (upper triangle) are a skeleton with the same Cholesky
+/// fill, about six times smaller, for the symbolic analysis: in lower-triangle terms only the
+/// first column of each node holds entries (its node's rows and every later neighbour's rows). Its
+/// elimination tree runs through the node's DOFs in turn, so each later column inherits the
+/// structure of the first and the factor's node blocks come out dense, exactly as for the full
+/// pattern (a test compares the two symbolic factorisations).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Pattern {
     pub n: usize,
     pub col_ptr: Vec<usize>,
     pub row_idx: Vec<usize>,
-    pub upper_col_ptr: Vec<usize>,
-    pub upper_row_idx: Vec<usize>,
+    pub symbolic_col_ptr: Vec<usize>,
+    pub symbolic_row_idx: Vec<usize>,
     element_slots: Vec<ElementSlots>,
 }
 
@@ -201,8 +206,8 @@ impl Pattern {
             .sum();
         let mut col_ptr = vec![0usize; n + 1];
         let mut row_idx = Vec::with_capacity(nnz);
-        let mut upper_col_ptr = vec![0usize; n + 1];
-        let mut upper_row_idx = Vec::with_capacity(nnz);
+        let mut symbolic_col_ptr = vec![0usize; n + 1];
+        let mut symbolic_row_idx = Vec::with_capacity(n + n * dofs.adj_idx.len() / nn.max(1));
         for &j in &dofs.order {
             let ju = j as usize;
             let (f, m) = (dofs.first[ju] as usize, nf(j));
@@ -214,12 +219,14 @@ impl Pattern {
                     row_idx.extend(fi..fi + nf(i));
                 }
                 col_ptr[f + k + 1] = row_idx.len();
-                for &i in earlier {
-                    let fi = dofs.first[i as usize] as usize;
-                    upper_row_idx.extend(fi..fi + nf(i));
+                // skeleton column: the first DOF of every earlier neighbour, the node's first DOF,
+                // the diagonal (see `symbolic_col_ptr`)
+                symbolic_row_idx.extend(earlier.iter().map(|&i| dofs.first[i as usize] as usize));
+                if k > 0 {
+                    symbolic_row_idx.push(f);
                 }
-                upper_row_idx.extend(f..=f + k);
-                upper_col_ptr[f + k + 1] = upper_row_idx.len();
+                symbolic_row_idx.push(f + k);
+                symbolic_col_ptr[f + k + 1] = symbolic_row_idx.len();
             }
         }
         let element_slots = elements
@@ -240,7 +247,7 @@ impl Pattern {
                 ElementSlots { dofs: dofs.element_dofs(el), cross }
             })
             .collect();
-        Pattern { n, col_ptr, row_idx, upper_col_ptr, upper_row_idx, element_slots }
+        Pattern { n, col_ptr, row_idx, symbolic_col_ptr, symbolic_row_idx, element_slots }
     }
 
     /// Number of stored (lower-triangle) entries.
@@ -341,16 +348,6 @@ mod tests {
             for j in 0..n {
                 assert!((dense[i][j] - from_pattern[i][j]).abs() <= 1e-9 * dense[i][i].abs(), "({i}, {j})");
             }
-        }
-        // the upper structure is the transpose of the lower one
-        let mut upper = vec![Vec::new(); n];
-        for j in 0..n {
-            for &i in &pattern.row_idx[pattern.col_ptr[j]..pattern.col_ptr[j + 1]] {
-                upper[i].push(j);
-            }
-        }
-        for (j, rows) in upper.iter().enumerate() {
-            assert_eq!(&pattern.upper_row_idx[pattern.upper_col_ptr[j]..pattern.upper_col_ptr[j + 1]], &rows[..]);
         }
         // the equations are a permutation of the free DOFs, each node's DOFs consecutive
         let mut seen: Vec<u32> = dofs.index.iter().copied().filter(|&i| i != RESTRAINED).collect();

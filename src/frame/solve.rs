@@ -41,7 +41,7 @@ pub(crate) struct Factor {
 impl Factor {
     /// Symbolic analysis of `pattern` (already in elimination order): done once per topology.
     pub fn analyse(pattern: &Pattern) -> Result<Arc<SymbolicCholesky<usize>>> {
-        let (cp, ri) = (&pattern.upper_col_ptr, &pattern.upper_row_idx);
+        let (cp, ri) = (&pattern.symbolic_col_ptr, &pattern.symbolic_row_idx);
         let sym = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, cp, None, ri);
         // Frame matrices come in dense 6 x 6 node blocks: the supernodal factorisation (dense kernels
         // on column blocks) beats the simplicial one already for a few hundred nodes (measured 4x on
@@ -509,5 +509,61 @@ fn accumulate_resultant(total: &mut [f64; 6], p: [f64; 3], f: &[f64]) {
     for k in 0..3 {
         total[k] += f[k];
         total[3 + k] += f[3 + k] + m[k];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frame::{build_frame_model, StructureOptions, SupportKind, SupportSpec};
+
+    /// The skeleton pattern the symbolic analysis reads must give the same factor structure as the
+    /// full pattern (supernodes, row structure, size), with hinged and with fixed supports.
+    #[test]
+    fn skeleton_symbolic_equals_the_full_pattern_symbolic() {
+        let s = crate::surfaces::builtin_cached("case-study").unwrap();
+        for kind in [SupportKind::Hinged, SupportKind::Fixed] {
+            let opts = StructureOptions {
+                model_unit_m: s.model_unit_m,
+                supports: SupportSpec::Points(s.supports.clone()),
+                support_kind: kind,
+                ..Default::default()
+            };
+            let (model, _) = build_frame_model(&s.mesh, &opts).unwrap();
+            let elements = model.elements().unwrap();
+            let dofs = DofMap::new(model.nodes.len(), &model.supports, &elements);
+            let pattern = Pattern::new(&dofs, &elements);
+            let skeleton = Factor::analyse(&pattern).unwrap();
+            // the full upper triangle: the transpose of the lower pattern
+            let n = pattern.n;
+            let mut columns = vec![Vec::new(); n];
+            for j in 0..n {
+                for &i in &pattern.row_idx[pattern.col_ptr[j]..pattern.col_ptr[j + 1]] {
+                    columns[i].push(j);
+                }
+            }
+            let mut col_ptr = vec![0usize];
+            let mut row_idx = Vec::new();
+            for c in &columns {
+                row_idx.extend(c);
+                col_ptr.push(row_idx.len());
+            }
+            assert!(row_idx.len() > 3 * pattern.symbolic_row_idx.len(), "the skeleton is much smaller");
+            let sym = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
+            let params = CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            };
+            let full = factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).unwrap();
+            let (SymbolicCholeskyRaw::Supernodal(a), SymbolicCholeskyRaw::Supernodal(b)) = (skeleton.raw(), full.raw())
+            else {
+                panic!("both supernodal");
+            };
+            assert_eq!(a.supernode_begin(), b.supernode_begin());
+            assert_eq!(a.col_ptr_for_row_idx(), b.col_ptr_for_row_idx());
+            assert_eq!(a.row_idx(), b.row_idx());
+            assert_eq!(a.col_ptr_for_val(), b.col_ptr_for_val());
+            assert_eq!(skeleton.len_val(), full.len_val());
+        }
     }
 }
