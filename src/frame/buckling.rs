@@ -11,8 +11,10 @@
 //! transformation Lanczos method*, Math. Comp. 35 (1980); here with shift 0). Every step costs one
 //! solve with the subdivided K, done by block elimination of the interior nodes onto the static
 //! analysis's factor (see `Subdivided`), and one element-by-element Kg product. Ritz pairs are
-//! accepted when the residual bound `beta_m |s_m| <= 1e-7 |mu|` (the Ritz value is then accurate
-//! to about the square of that).
+//! accepted when the residual bound `beta_m |s_m| <= 1e-5 |mu|`: by the Kato-Temple inequality
+//! the Ritz value's error is at most the residual squared over the gap to the rest of the
+//! spectrum, so the factors are accurate to about 1e-10 |mu| / (relative gap); on the case study
+//! they agree with a 1e-7 acceptance to 2e-11 in 36 instead of 42 steps.
 
 use super::assemble::{DofMap, RESTRAINED};
 use super::element::{Element, KgTorsion};
@@ -255,9 +257,21 @@ fn inverse_spd(mut a: Vec<f64>, m: usize) -> Option<Vec<f64>> {
     Some(inv)
 }
 
-/// `y = M x` for a row-major `m x m` matrix.
+/// `y = M x` for a row-major `m x m` matrix (unrolled for the two-element chains, `m = 6`).
 fn mat_vec_into(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
-    for (yi, row) in y.iter_mut().zip(mat.chunks_exact(m)) {
+    if m == 6 {
+        mat_vec_fixed::<6>(mat, x, y);
+    } else {
+        for (yi, row) in y.iter_mut().zip(mat.chunks_exact(m)) {
+            *yi = row.iter().zip(x).map(|(a, b)| a * b).sum();
+        }
+    }
+}
+
+fn mat_vec_fixed<const M: usize>(mat: &[f64], x: &[f64], y: &mut [f64]) {
+    let (x, y): (&[f64; M], &mut [f64; M]) = (x.try_into().expect("M entries"), y.try_into().expect("M entries"));
+    for (yi, row) in y.iter_mut().zip(mat.chunks_exact(M)) {
+        let row: &[f64; M] = row.try_into().expect("M entries");
         *yi = row.iter().zip(x).map(|(a, b)| a * b).sum();
     }
 }
@@ -445,7 +459,7 @@ fn lanczos(n: usize, solve: impl Fn(&mut [f64]), g_product: impl Fn(&[f64], &mut
                 .iter()
                 .map(|&i| {
                     let mu = eig.eigenvalues[i];
-                    breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-7 * mu
+                    breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-5 * mu
                 })
                 .collect();
             let exhausted = breakdown || m == m_max;
