@@ -1,6 +1,7 @@
 //! Space-frame analysis speed: model build, symbolic + numeric factorisation, numeric refactorisation,
-//! one static solve, the whole `analyze` call, and 6-mode buckling, on the case study (1,061 nodes)
-//! and the dome roof (1,118 nodes) input meshes used as grids, and a structured 45 x 45 grid
+//! one static solve, the whole `analyze` call, and 6-mode buckling, on the paper's case-study grid
+//! (`examples/case_study.json` decoded at genes 1900, 15, 0.1, -0.2: 295 nodes), on the case study
+//! (1,061 nodes) and the dome roof (1,118 nodes) input meshes used as grids, and a structured 45 x 45 grid
 //! (2,025 nodes, 5,896 members) on a 30 m x 30 m parabolic dome (the one `bench/frame_vs_opensees.py`
 //! writes).
 //!
@@ -8,7 +9,9 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use shellgrid::frame::{analyze, build_frame_model, BucklingOptions, PreparedFrame, StructureOptions, SupportSpec};
+use shellgrid::genome::GridProblem;
 use shellgrid::{surfaces, TriMesh};
+use std::path::Path;
 use std::hint::black_box;
 
 /// The built-in roof `name` as a grid, with its support points.
@@ -44,9 +47,21 @@ fn dome_grid(n: usize, size: f64, rise: f64) -> (TriMesh, StructureOptions) {
     (TriMesh::from_flat(&xyz, &tri).unwrap(), StructureOptions::default())
 }
 
+/// The case-study design grid the optimiser analyses, with the case study's supports.
+fn case_study_grid() -> (TriMesh, StructureOptions) {
+    let problem = GridProblem::from_json(include_str!("../examples/case_study.json"), Path::new("."))
+        .expect("the case study config is valid");
+    let design = problem.decode(&[1900.0, 15.0, 0.1, -0.2]).expect("valid genes");
+    (design.grid.mesh(), builtin_case("case-study").1)
+}
+
 fn bench_frame(c: &mut Criterion) {
-    for name in ["case-study", "dome", "grid45"] {
-        let (mesh, opts) = if name == "grid45" { dome_grid(45, 30.0, 3.0) } else { builtin_case(name) };
+    for name in ["case-study-grid", "case-study", "dome", "grid45"] {
+        let (mesh, opts) = match name {
+            "grid45" => dome_grid(45, 30.0, 3.0),
+            "case-study-grid" => case_study_grid(),
+            _ => builtin_case(name),
+        };
         let (model, _) = build_frame_model(&mesh, &opts).unwrap();
         let tag = format!("{name}-{}n", mesh.n_vertices());
         let mut g = c.benchmark_group(format!("frame/{tag}"));
