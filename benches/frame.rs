@@ -11,8 +11,8 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use shellgrid::frame::{analyze, build_frame_model, BucklingOptions, PreparedFrame, StructureOptions, SupportSpec};
 use shellgrid::genome::GridProblem;
 use shellgrid::{surfaces, TriMesh};
-use std::path::Path;
 use std::hint::black_box;
+use std::path::Path;
 
 /// The built-in roof `name` as a grid, with its support points.
 fn builtin_case(name: &str) -> (TriMesh, StructureOptions) {

@@ -174,11 +174,13 @@ impl<'a> Subdivided<'a> {
             w.copy_from_slice(y);
             mat_vec_into(&ch.inv, m, &w, y);
             // b_e -= K_em y: end i gets B y_first, end j gets B^T y_last
+            let (y_first, y_last): ([f64; 6], [f64; 6]) =
+                (std::array::from_fn(|c| y[c]), std::array::from_fn(|c| y[m - 6 + c]));
             for r in 0..6 {
                 let (mut fi, mut fj) = (0.0, 0.0);
                 for c in 0..6 {
-                    fi += ch.b[r][c] * y[c];
-                    fj += ch.b[c][r] * y[m - 6 + c];
+                    fi += ch.b[r][c] * y_first[c];
+                    fj += ch.b[c][r] * y_last[c];
                 }
                 if ch.ends[r] != RESTRAINED {
                     be[ch.ends[r] as usize] -= fi;
@@ -194,12 +196,16 @@ impl<'a> Subdivided<'a> {
         for ch in &self.chains {
             // u_m = y - K_mm^-1 K_me u_e; K_me u_e: first interior node B^T u_i, last B u_j
             w.iter_mut().for_each(|v| *v = 0.0);
-            let u = |q: usize| if ch.ends[q] == RESTRAINED { 0.0 } else { be[ch.ends[q] as usize] };
+            let u: [f64; 12] =
+                std::array::from_fn(|q| if ch.ends[q] == RESTRAINED { 0.0 } else { be[ch.ends[q] as usize] });
             for r in 0..6 {
+                let (mut wi, mut wj) = (0.0, 0.0);
                 for c in 0..6 {
-                    w[r] += ch.b[c][r] * u(c);
-                    w[m - 6 + r] += ch.b[r][c] * u(6 + c);
+                    wi += ch.b[c][r] * u[c];
+                    wj += ch.b[r][c] * u[6 + c];
                 }
+                w[r] += wi;
+                w[m - 6 + r] += wj;
             }
             mat_vec_into(&ch.inv, m, &w, &mut t);
             let y = &mut xm[ch.first - self.n_end..ch.first - self.n_end + m];
