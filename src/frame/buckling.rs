@@ -408,14 +408,15 @@ fn lanczos(n: usize, solve: impl Fn(&mut [f64]), g_product: impl Fn(&[f64], &mut
     q.extend(r.iter().map(|v| v / b0));
     kq.extend(p.iter().map(|v| v / b0));
     let mut gq = vec![0.0; n];
+    let mut kr = vec![0.0; n];
     let mut coef = vec![0.0; m_max];
     loop {
         let m = q.len() / n;
         let j = m - 1;
         g_product(&q[col(j)], &mut gq);
-        let mut r = gq.clone();
+        r.copy_from_slice(&gq);
         solve(&mut r);
-        let mut kr = gq.clone();
+        kr.copy_from_slice(&gq);
         out.steps += 1;
         alpha.push(dot(&q[col(j)], &gq));
         // three-term recurrence, then full reorthogonalisation in the K inner product (classical
@@ -487,9 +488,7 @@ fn lanczos(n: usize, solve: impl Fn(&mut [f64]), g_product: impl Fn(&[f64], &mut
             }
         }
         beta.push(b);
-        r.iter_mut().for_each(|v| *v /= b);
-        kr.iter_mut().for_each(|v| *v /= b);
-        q.extend_from_slice(&r);
-        kq.extend_from_slice(&kr);
+        q.extend(r.iter().map(|v| v / b));
+        kq.extend(kr.iter().map(|v| v / b));
     }
 }
