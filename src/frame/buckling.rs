@@ -89,7 +89,8 @@ struct Subdivided<'a> {
     /// Per beam member: its index, the Cholesky factor of `K_mm` (`6 (s - 1)` square, column
     /// major, lower), and the 6 x 6 coupling blocks of a sub-element `[[A, B], [B^T, C]]`: `B`.
     chains: Vec<Chain>,
-    /// Sub-elements with their 12 equation numbers and axial force (N).
+    /// Sub-elements with their 12 equation numbers and axial force (N); an interior node has no
+    /// model node index, so the elements' own `nodes` are unused (left 0).
     sub_elements: Vec<(Element, [u32; 12], f64)>,
 }
 
