@@ -86,8 +86,7 @@ struct Subdivided<'a> {
     parts: usize,
     /// Free DOFs of the unsubdivided model (the interior DOFs follow them).
     n_end: usize,
-    /// Per beam member: its index, the Cholesky factor of `K_mm` (`6 (s - 1)` square, column
-    /// major, lower), and the 6 x 6 coupling blocks of a sub-element `[[A, B], [B^T, C]]`: `B`.
+    /// Per beam member (truss members are not subdivided): its interior chain.
     chains: Vec<Chain>,
     /// Sub-elements with their 12 equation numbers and axial force (N); an interior node has no
     /// model node index, so the elements' own `nodes` are unused (left 0).
