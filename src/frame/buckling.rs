@@ -5,16 +5,18 @@
 //! over-estimates the Euler load by about 20 %, two bring it within 0.5 %). Pin-ended bars are
 //! not subdivided (their string stiffness is exact; an interior node would be a mechanism).
 //!
-//! The eigen-solver is Lanczos with full K-orthogonal reorthogonalisation on the operator
-//! `K^-1 (-Kg)`, which is self-adjoint in the K inner product: its largest positive eigenvalues
-//! `mu = 1 / lambda` are the wanted lowest positive buckling factors (Ericsson & Ruhe, *The spectral
-//! transformation Lanczos method*, Math. Comp. 35 (1980); here with shift 0). Every step costs one
-//! solve with the subdivided K, done by block elimination of the interior nodes onto the static
-//! analysis's factor (see `Subdivided`), and one element-by-element Kg product. Ritz pairs are
-//! accepted when the residual bound `beta_m |s_m| <= 1e-5 |mu|`: by the Kato-Temple inequality
-//! the Ritz value's error is at most the residual squared over the gap to the rest of the
-//! spectrum, so the factors are accurate to about 1e-10 |mu| / (relative gap); on the case study
-//! they agree with a 1e-7 acceptance to 2e-11 in 36 instead of 42 steps.
+//! The eigen-solver is Lanczos with full reorthogonalisation on the symmetric operator
+//! `W^-1 (-Kg) W^-T`, where `K = W W^T` is the Cholesky-like factorisation of the subdivided
+//! stiffness: its largest positive eigenvalues `mu = 1 / lambda` are the wanted lowest positive
+//! buckling factors, and the mode shapes are `phi = W^-T x` (the spectral transformation of
+//! Ericsson & Ruhe, *The spectral transformation Lanczos method*, Math. Comp. 35 (1980), here with
+//! shift 0, in the symmetric form that needs no K inner products). Every step applies `W^-T`, an
+//! element-by-element Kg product and `W^-1`; the interior nodes of the subdivided members are
+//! eliminated onto the static analysis's factor (see `Subdivided`), so no second factorisation is
+//! made. Ritz pairs are accepted when the residual bound `beta_m |s_m| <= 1e-5 |mu|`: by the
+//! Kato-Temple inequality the Ritz value's error is at most the residual squared over the gap to
+//! the rest of the spectrum, so the factors are accurate to about 1e-10 |mu| / (relative gap); on
+//! the case study they agree with a 1e-7 acceptance to 2e-11 in 36 instead of 42 steps.
 
 use super::assemble::{DofMap, RESTRAINED};
 use super::element::{Element, KgTorsion};
@@ -72,14 +74,13 @@ pub struct BucklingResult {
 ///
 /// Each beam member of length `L` becomes a chain of `s` identical elements of length `L / s`
 /// with `s - 1` interior nodes. The interior DOFs of a member couple only to each other and to its
-/// two end nodes, so `K_sub^-1` is applied by block elimination: with `K_mm` the member's interior
-/// block and `K_me` its coupling to the end DOFs,
-/// `u_e = S^-1 (x_e - K_em K_mm^-1 x_m)`, `u_m = K_mm^-1 (x_m - K_me u_e)`, where the Schur
-/// complement `S = K_ee - K_em K_mm^-1 K_me` is exactly the unsubdivided stiffness: cubic Hermite
-/// elements reproduce the homogeneous Euler-Bernoulli solution, so condensing the interior nodes
-/// of a chain gives back the single element (the static condensation argument of McGuire,
-/// Gallagher & Ziemian, *Matrix Structural Analysis*, 2nd ed., sec. 6.3). `S` is therefore the
-/// static analysis's factor, reused: no second factorisation.
+/// two end nodes. With the end DOFs first, `K_mm` a member's interior block (`L_m L_m^T`) and
+/// `K_me` its coupling to the end DOFs, the subdivided stiffness factors as `K = W W^T` with
+/// `W = [[L_S, K_em K_mm^-1 L_m], [0, L_m]]`, where `S = L_S L_S^T = K_ee - K_em K_mm^-1 K_me` is
+/// the Schur complement. `S` is exactly the unsubdivided stiffness: cubic Hermite elements
+/// reproduce the homogeneous Euler-Bernoulli solution, so condensing the interior nodes of a chain
+/// gives back the single element (static condensation, McGuire, Gallagher & Ziemian, *Matrix
+/// Structural Analysis*, 2nd ed., sec. 6.3). `L_S` is therefore the static analysis's factor.
 struct Subdivided<'a> {
     frame: &'a PreparedFrame,
     /// Elements per beam member.
@@ -94,7 +95,9 @@ struct Subdivided<'a> {
 }
 
 struct Chain {
-    /// The inverse of the interior block `K_mm` (`6 (s - 1)` square, row major).
+    /// `L_m^-1` of the interior block `K_mm = L_m L_m^T` (`6 (s - 1)` square, row major).
+    linv: Vec<f64>,
+    /// `K_mm^-1` (row major).
     inv: Vec<f64>,
     /// Coupling block `B` (rows: the first node of a sub-element, columns: the second), row major.
     b: [[f64; 6]; 6],
@@ -132,7 +135,7 @@ impl<'a> Subdivided<'a> {
                     }
                 }
             }
-            let inv = inverse_spd(kmm, m).ok_or(Error::SingularFrame {
+            let (linv, inv) = chain_factors(kmm, m).ok_or(Error::SingularFrame {
                 node: e.nodes[0] as usize,
                 dof: 0,
                 reason: "a subdivided member's interior stiffness is not positive definite".into(),
@@ -153,7 +156,7 @@ impl<'a> Subdivided<'a> {
                 let d: [u32; 12] = std::array::from_fn(|q| if q < 6 { di[q] } else { dj[q - 6] });
                 sub_elements.push((Element { nodes: [0, 0], ..sub }, d, n_axial));
             }
-            chains.push(Chain { inv, b, ends, first: next });
+            chains.push(Chain { linv, inv, b, ends, first: next });
             next += m;
         }
         Ok(Subdivided { frame, parts, n_end, chains, sub_elements })
@@ -163,41 +166,47 @@ impl<'a> Subdivided<'a> {
         self.n_end + self.chains.len() * 6 * (self.parts - 1)
     }
 
-    /// `x = K_sub^-1 x` in place.
-    fn solve(&self, x: &mut [f64]) {
+    /// `z = W^-1 z` in place: `z_m <- L_m^-1 z_m`, `z_e <- L_S^-1 (z_e - K_em K_mm^-1 z_m)`.
+    fn w_inv(&self, z: &mut [f64]) {
         let m = 6 * (self.parts - 1);
-        let (xe, xm) = x.split_at_mut(self.n_end);
-        let mut be = xe.to_vec();
-        let mut w = vec![0.0; m];
+        let (ze, zm) = z.split_at_mut(self.n_end);
+        let (mut t, mut w) = (vec![0.0; m], vec![0.0; m]);
         for ch in &self.chains {
-            let y = &mut xm[ch.first - self.n_end..ch.first - self.n_end + m];
-            w.copy_from_slice(y);
-            mat_vec_into(&ch.inv, m, &w, y);
-            // b_e -= K_em y: end i gets B y_first, end j gets B^T y_last
-            let (y_first, y_last): ([f64; 6], [f64; 6]) =
-                (std::array::from_fn(|c| y[c]), std::array::from_fn(|c| y[m - 6 + c]));
+            let y = &mut zm[ch.first - self.n_end..ch.first - self.n_end + m];
+            mat_vec_into(&ch.inv, m, y, &mut t);
+            // z_e -= K_em t: end i gets B t_first, end j gets B^T t_last
+            let (t_first, t_last): ([f64; 6], [f64; 6]) =
+                (std::array::from_fn(|c| t[c]), std::array::from_fn(|c| t[m - 6 + c]));
             for r in 0..6 {
                 let (mut fi, mut fj) = (0.0, 0.0);
                 for c in 0..6 {
-                    fi += ch.b[r][c] * y_first[c];
-                    fj += ch.b[c][r] * y_last[c];
+                    fi += ch.b[r][c] * t_first[c];
+                    fj += ch.b[c][r] * t_last[c];
                 }
                 if ch.ends[r] != RESTRAINED {
-                    be[ch.ends[r] as usize] -= fi;
+                    ze[ch.ends[r] as usize] -= fi;
                 }
                 if ch.ends[6 + r] != RESTRAINED {
-                    be[ch.ends[6 + r] as usize] -= fj;
+                    ze[ch.ends[6 + r] as usize] -= fj;
                 }
             }
+            w.copy_from_slice(y);
+            mat_vec_into(&ch.linv, m, &w, y);
         }
-        self.frame.factor.solve(&mut be);
-        xe.copy_from_slice(&be);
-        let mut t = vec![0.0; m];
+        self.frame.factor.half_solve(ze);
+    }
+
+    /// `x = W^-T x` in place: `x_e <- L_S^-T x_e`, `x_m <- L_m^-T x_m - K_mm^-1 K_me x_e`.
+    fn w_inv_t(&self, x: &mut [f64]) {
+        let m = 6 * (self.parts - 1);
+        let (xe, xm) = x.split_at_mut(self.n_end);
+        self.frame.factor.half_solve_transpose(xe);
+        let (mut t, mut w) = (vec![0.0; m], vec![0.0; m]);
         for ch in &self.chains {
-            // u_m = y - K_mm^-1 K_me u_e; K_me u_e: first interior node B^T u_i, last B u_j
+            // K_me x_e: first interior node B^T u_i, last B u_j
             w.iter_mut().for_each(|v| *v = 0.0);
             let u: [f64; 12] =
-                std::array::from_fn(|q| if ch.ends[q] == RESTRAINED { 0.0 } else { be[ch.ends[q] as usize] });
+                std::array::from_fn(|q| if ch.ends[q] == RESTRAINED { 0.0 } else { xe[ch.ends[q] as usize] });
             for r in 0..6 {
                 let (mut wi, mut wj) = (0.0, 0.0);
                 for c in 0..6 {
@@ -209,6 +218,8 @@ impl<'a> Subdivided<'a> {
             }
             mat_vec_into(&ch.inv, m, &w, &mut t);
             let y = &mut xm[ch.first - self.n_end..ch.first - self.n_end + m];
+            w.copy_from_slice(y);
+            mat_t_vec_into(&ch.linv, m, &w, y);
             y.iter_mut().zip(&t).for_each(|(a, b)| *a -= b);
         }
     }
@@ -228,9 +239,9 @@ impl<'a> Subdivided<'a> {
     }
 }
 
-/// The inverse of a symmetric positive definite `m x m` matrix (column major) by Cholesky, row
-/// major; `None` when it is not positive definite.
-fn inverse_spd(mut a: Vec<f64>, m: usize) -> Option<Vec<f64>> {
+/// `(L^-1, A^-1)` for a symmetric positive definite `m x m` matrix `A = L L^T` (column major in,
+/// both row major out); `None` when `A` is not positive definite.
+fn chain_factors(mut a: Vec<f64>, m: usize) -> Option<(Vec<f64>, Vec<f64>)> {
     for j in 0..m {
         let d = a[j * m + j] - (0..j).map(|k| a[k * m + j] * a[k * m + j]).sum::<f64>();
         if d.is_nan() || d <= 0.0 {
@@ -243,24 +254,29 @@ fn inverse_spd(mut a: Vec<f64>, m: usize) -> Option<Vec<f64>> {
             a[j * m + i] = v / d;
         }
     }
-    // solve L L^T X = I column by column (X is symmetric, so its columns are its rows)
-    let mut inv = vec![0.0; m * m];
-    for (col, x) in inv.chunks_exact_mut(m).enumerate() {
-        x[col] = 1.0;
+    // L^-1 column by column (forward substitution on unit vectors), stored row major
+    let mut linv = vec![0.0; m * m];
+    let mut x = vec![0.0; m];
+    for col in 0..m {
+        x.iter_mut().enumerate().for_each(|(i, v)| *v = if i == col { 1.0 } else { 0.0 });
         for j in 0..m {
             x[j] /= a[j * m + j];
             for i in j + 1..m {
                 x[i] -= a[j * m + i] * x[j];
             }
         }
-        for j in (0..m).rev() {
-            for i in j + 1..m {
-                x[j] -= a[j * m + i] * x[i];
-            }
-            x[j] /= a[j * m + j];
+        for (row, &v) in x.iter().enumerate() {
+            linv[row * m + col] = v;
         }
     }
-    Some(inv)
+    // A^-1 = L^-T L^-1
+    let mut inv = vec![0.0; m * m];
+    for r in 0..m {
+        for c in 0..m {
+            inv[r * m + c] = (0..m).map(|k| linv[k * m + r] * linv[k * m + c]).sum();
+        }
+    }
+    Some((linv, inv))
 }
 
 /// `y = M x` for a row-major `m x m` matrix (unrolled for the two-element chains, `m = 6`).
@@ -271,6 +287,14 @@ fn mat_vec_into(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
         for (yi, row) in y.iter_mut().zip(mat.chunks_exact(m)) {
             *yi = row.iter().zip(x).map(|(a, b)| a * b).sum();
         }
+    }
+}
+
+/// `y = M^T x` for a row-major `m x m` matrix.
+fn mat_t_vec_into(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
+    y.iter_mut().for_each(|v| *v = 0.0);
+    for (row, &xr) in mat.chunks_exact(m).zip(x) {
+        y.iter_mut().zip(row).for_each(|(yi, a)| *yi += a * xr);
     }
 }
 
@@ -301,12 +325,23 @@ impl PreparedFrame {
         let axial: Vec<f64> = static_result.member_forces.iter().map(|f| f[6]).collect();
         let sub = Subdivided::new(self, &axial, opts.subdivisions)?;
         let n = sub.n();
+        // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric form)
+        let mut start = start_vector(n);
+        sub.w_inv(&mut start);
+        let mut v = vec![0.0; n];
         let mut result = lanczos(
-            n,
-            |x: &mut [f64]| sub.solve(x),
-            |x: &[f64], y: &mut [f64]| sub.g_product(opts.torsion, x, y),
+            start,
+            |x: &[f64], y: &mut [f64]| {
+                v.copy_from_slice(x);
+                sub.w_inv_t(&mut v);
+                sub.g_product(opts.torsion, &v, y);
+                sub.w_inv(y);
+            },
             opts.modes,
         );
+        for x in &mut result.vectors {
+            sub.w_inv_t(x);
+        }
         let n_interior = sub.chains.len() * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result
             .vectors
@@ -362,9 +397,9 @@ fn mode_shape(dofs: &DofMap, n_end: usize, v: &[f64], n_nodes: usize, n_interior
 }
 
 struct Lanczos {
-    /// Converged largest positive eigenvalues of K^-1 G, descending.
+    /// Converged largest positive eigenvalues of the operator, descending.
     mu: Vec<f64>,
-    /// Their K-normalised eigenvectors.
+    /// Their (unit) eigenvectors.
     vectors: Vec<Vec<f64>>,
     steps: usize,
     /// Whether any positive eigenvalue was seen (false: no compression anywhere).
@@ -388,61 +423,49 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-fn lanczos(n: usize, solve: impl Fn(&mut [f64]), g_product: impl Fn(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
+/// Lanczos with full reorthogonalisation on the symmetric operator `apply` (`y = A x`), from
+/// `start` (any scale).
+fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
+    let n = start.len();
     let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
-    if wanted == 0 || n == 0 {
+    let start_norm = dot(&start, &start).sqrt();
+    if wanted == 0 || n == 0 || start_norm.is_nan() || start_norm <= 0.0 {
         return out;
     }
     let m_max = n.min(40 + 12 * wanted);
-    // Lanczos vectors q_i and their products K q_i (tracked, so that no K product is needed),
-    // stored as the columns of two column-major n x m blocks for the Gram-Schmidt products
+    // Lanczos vectors as the columns of a column-major n x m block (for the Gram-Schmidt GEMVs)
     let mut q: Vec<f64> = Vec::with_capacity(n * m_max.min(64));
-    let mut kq: Vec<f64> = Vec::with_capacity(n * m_max.min(64));
     let col = |i: usize| i * n..(i + 1) * n;
     let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
-    // q1 = K^-1 p / |.|_K
-    let mut r = start_vector(n);
-    let p = r.clone();
-    solve(&mut r);
-    let b0 = dot(&r, &p).sqrt();
-    q.extend(r.iter().map(|v| v / b0));
-    kq.extend(p.iter().map(|v| v / b0));
-    let mut gq = vec![0.0; n];
-    let mut kr = vec![0.0; n];
+    q.extend(start.iter().map(|v| v / start_norm));
+    let mut r = vec![0.0; n];
     let mut coef = vec![0.0; m_max];
     loop {
         let m = q.len() / n;
         let j = m - 1;
-        g_product(&q[col(j)], &mut gq);
-        r.copy_from_slice(&gq);
-        solve(&mut r);
-        kr.copy_from_slice(&gq);
+        apply(&q[col(j)], &mut r);
         out.steps += 1;
-        alpha.push(dot(&q[col(j)], &gq));
-        // three-term recurrence, then full reorthogonalisation in the K inner product (classical
-        // Gram-Schmidt; a second pass only when the first removed much, Kahan's "twice is enough")
+        alpha.push(dot(&q[col(j)], &r));
+        // three-term recurrence, then full reorthogonalisation (classical Gram-Schmidt; a second
+        // pass only when the first removed much, Kahan's "twice is enough")
         let a = alpha[j];
         r.iter_mut().zip(&q[col(j)]).for_each(|(x, y)| *x -= a * y);
-        kr.iter_mut().zip(&kq[col(j)]).for_each(|(x, y)| *x -= a * y);
         if j > 0 {
             let bp = beta[j - 1];
             r.iter_mut().zip(&q[col(j - 1)]).for_each(|(x, y)| *x -= bp * y);
-            kr.iter_mut().zip(&kq[col(j - 1)]).for_each(|(x, y)| *x -= bp * y);
         }
         let qm = MatRef::from_column_major_slice(&q, n, m);
-        let kqm = MatRef::from_column_major_slice(&kq, n, m);
         for _ in 0..2 {
-            let before = dot(&r, &kr);
+            let before = dot(&r, &r);
             let c = MatMut::from_column_major_slice_mut(&mut coef[..m], m, 1);
-            matmul(c, Accum::Replace, qm.transpose(), MatRef::from_column_major_slice(&kr, n, 1), 1.0, Par::Seq);
+            matmul(c, Accum::Replace, qm.transpose(), MatRef::from_column_major_slice(&r, n, 1), 1.0, Par::Seq);
             let c = MatRef::from_column_major_slice(&coef[..m], m, 1);
             matmul(MatMut::from_column_major_slice_mut(&mut r, n, 1), Accum::Add, qm, c, -1.0, Par::Seq);
-            matmul(MatMut::from_column_major_slice_mut(&mut kr, n, 1), Accum::Add, kqm, c, -1.0, Par::Seq);
-            if dot(&r, &kr) > 0.5 * before {
+            if dot(&r, &r) > 0.5 * before {
                 break;
             }
         }
-        let b = dot(&r, &kr).max(0.0).sqrt();
+        let b = dot(&r, &r).sqrt();
         let breakdown = b.is_nan() || b <= 1e-12 * alpha.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         let check = (m >= (2 * wanted + 10).min(m_max) && m % 2 == 0) || m == m_max || breakdown;
         if check {
@@ -489,6 +512,5 @@ fn lanczos(n: usize, solve: impl Fn(&mut [f64]), g_product: impl Fn(&[f64], &mut
         }
         beta.push(b);
         q.extend(r.iter().map(|v| v / b));
-        kq.extend(kr.iter().map(|v| v / b));
     }
 }

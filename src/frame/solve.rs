@@ -8,6 +8,7 @@ use super::supports::check_rigid_body_restraint;
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::supernodal::SupernodalLltRef;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky, SymbolicCholeskyRaw,
     SymmetricOrdering,
@@ -50,9 +51,18 @@ impl Factor {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
         };
-        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).map(Arc::new).map_err(|e| {
-            Error::SingularFrame { node: 0, dof: 0, reason: format!("symbolic factorisation failed: {e:?}") }
-        })
+        let symbolic =
+            factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).map_err(|e| {
+                Error::SingularFrame { node: 0, dof: 0, reason: format!("symbolic factorisation failed: {e:?}") }
+            })?;
+        match symbolic.raw() {
+            SymbolicCholeskyRaw::Supernodal(_) => Ok(Arc::new(symbolic)),
+            SymbolicCholeskyRaw::Simplicial(_) => Err(Error::SingularFrame {
+                node: 0,
+                dof: 0,
+                reason: "the sparse Cholesky did not take the (forced) supernodal path".into(),
+            }),
+        }
     }
 
     /// Numeric factorisation of the matrix with lower-triangle `values` on `pattern`.
@@ -118,31 +128,44 @@ impl Factor {
 
     /// Squared diagonal of L in pivot order (the pivots of the scaled matrix, in (0, 1]).
     fn pivots(&self) -> Vec<f64> {
-        let n = self.scale.len();
-        let mut d = vec![0.0; n];
-        match self.symbolic.raw() {
-            SymbolicCholeskyRaw::Simplicial(s) => {
-                let (cp, ri) = (s.col_ptr(), s.row_idx());
-                for (j, dj) in d.iter_mut().enumerate() {
-                    let range = cp[j]..cp[j + 1];
-                    if let Some(p) = ri[range.clone()].iter().position(|&r| r == j) {
-                        let l = self.l_values[range.start + p];
-                        *dj = l * l;
-                    }
-                }
-            }
-            SymbolicCholeskyRaw::Supernodal(s) => {
-                let l = faer::sparse::linalg::cholesky::supernodal::SupernodalLltRef::new(s, &self.l_values);
-                for k in 0..s.n_supernodes() {
-                    let node = l.supernode(k);
-                    let v = node.val();
-                    for c in 0..v.ncols() {
-                        d[node.start() + c] = v[(c, c)] * v[(c, c)];
-                    }
-                }
+        let mut d = vec![0.0; self.scale.len()];
+        let l = self.supernodal();
+        for k in 0..l.symbolic().n_supernodes() {
+            let node = l.supernode(k);
+            let v = node.val();
+            for c in 0..v.ncols() {
+                d[node.start() + c] = v[(c, c)] * v[(c, c)];
             }
         }
         d
+    }
+
+    /// The factor as faer's supernodal `L` (the symbolic analysis only accepts that path).
+    fn supernodal(&self) -> SupernodalLltRef<'_, usize, f64> {
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Supernodal(s) => SupernodalLltRef::new(s, &self.l_values),
+            SymbolicCholeskyRaw::Simplicial(_) => unreachable!("Factor::analyse only returns supernodal factors"),
+        }
+    }
+
+    /// `x = L_K^-1 x`, where `K = L_K L_K^T` with `L_K = S^-1 L` (`S` the unit-diagonal scaling).
+    pub fn half_solve(&self, x: &mut [f64]) {
+        x.iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
+        let n = x.len();
+        let l = self.supernodal();
+        let mut mem = MemBuffer::new(l.symbolic().solve_in_place_scratch::<f64>(1, Par::Seq));
+        let mat = MatMut::from_column_major_slice_mut(x, n, 1);
+        l.l_solve_with_conj(Conj::No, mat, Par::Seq, MemStack::new(&mut mem));
+    }
+
+    /// `x = L_K^-T x` (see [`Factor::half_solve`]).
+    pub fn half_solve_transpose(&self, x: &mut [f64]) {
+        let n = x.len();
+        let l = self.supernodal();
+        let mut mem = MemBuffer::new(l.symbolic().solve_in_place_scratch::<f64>(1, Par::Seq));
+        let mat = MatMut::from_column_major_slice_mut(x, n, 1);
+        l.l_transpose_solve_with_conj(Conj::No, mat, Par::Seq, MemStack::new(&mut mem));
+        x.iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
     }
 
     /// Solves `K x = rhs` in place.
