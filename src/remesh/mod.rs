@@ -112,6 +112,8 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
         r.relax_and_project();
     }
     r.improve_angles();
+    r.equalize_lengths(LENGTH_SWEEPS);
+    r.improve_angles();
     let (out, map) = r.mesh.to_trimesh();
     let mut tracked: Vec<u32> = r.tracked.iter().map(|&v| map[v as usize]).collect();
     let fixed = tracked.split_off(curves.corners.len());
@@ -221,6 +223,12 @@ fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, loc
 /// angle-improving flips.
 const FINAL_RELAXATION_SWEEPS: u32 = 2;
 
+/// Length-equalising sweeps after the final relaxation ([`Remesher::equalize_lengths`]), each
+/// followed by projection; measured at L = plan diagonal / 40 (edge-length CoV, without -> with 4
+/// sweeps): saddle 0.1036 -> 0.1006, courtyard 0.1094 -> 0.1063; 10 sweeps gain 0.001 more at
+/// 3% of the run time per sweep, 20 sweeps less than 0.001 beyond that.
+const LENGTH_SWEEPS: u32 = 4;
+
 /// Smallest number of vertices (or samples) a parallel task handles: below it rayon's task overhead
 /// outweighs the work, so small meshes run on one thread.
 const PARALLEL_CHUNK: usize = 4096;
@@ -252,6 +260,8 @@ pub(crate) struct Remesher {
     target: f64,
     /// Set for the relaxation sweeps after the last flips (enables the angle guard of `relax.rs`).
     final_phase: bool,
+    /// Set during [`Remesher::equalize_lengths`]: the spring rest length (model units).
+    spring_rest: Option<f64>,
 }
 
 impl Remesher {
@@ -288,6 +298,7 @@ impl Remesher {
             low: 4.0 / 5.0 * l,
             target: l,
             final_phase: false,
+            spring_rest: None,
         }
     }
 
@@ -296,6 +307,9 @@ impl Remesher {
         self.collapse_short_edges();
         self.balance_boundary();
         self.equalize_valences();
+        if self.collapse_for_valence() > 0 {
+            self.equalize_valences();
+        }
         self.compact();
         for _ in 0..relaxation_steps {
             self.relax_and_project();

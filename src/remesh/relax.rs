@@ -6,9 +6,11 @@
 //! along their own M1 loop to the arc-length midpoint of their two boundary neighbours (1D Laplacian),
 //! which keeps them on the outline, between their neighbours, and evens out the boundary spacing.
 //! All updates are computed from the old positions (Jacobi), in parallel, then applied: the result
-//! does not depend on the thread count. In the final sweeps an angle guard ([`ANGLE_GUARD`]) keeps
+//! does not depend on the thread count. After the last iteration, length-equalising sweeps
+//! ([`Remesher::equalize_lengths`]) replace the centroid by a spring move toward equal edge lengths. In the final sweeps an angle guard ([`ANGLE_GUARD`]) keeps
 //! vertices whose move would open a sliver.
 
+use super::halfedge::HalfEdgeMesh;
 use super::{Remesher, INVALID};
 use crate::mesh::{Point, Vector};
 use rayon::prelude::*;
@@ -75,25 +77,51 @@ impl Remesher {
     fn interior_update(&self, v: u32, normal: &Vector) -> (Point, u32) {
         let m = &self.mesh;
         let p = m.pos[v as usize];
-        let mut weighted = Vector::zeros();
-        let mut area = 0.0;
-        for h in m.outgoing(v) {
-            let a = m.pos[m.to(h) as usize];
-            let b = m.pos[m.to(m.next(h)) as usize];
-            let w = (a - p).cross(&(b - p)).norm();
-            weighted += ((p.coords + a.coords + b.coords) / 3.0) * w;
-            area += w;
-        }
-        if area <= 0.0 {
-            return (p, self.face_hint[v as usize]);
-        }
-        let mut u = weighted / area - p.coords;
+        let mut u = match self.spring_rest {
+            Some(rest) => spring_move(m, v, rest),
+            None => {
+                let mut weighted = Vector::zeros();
+                let mut area = 0.0;
+                for h in m.outgoing(v) {
+                    let a = m.pos[m.to(h) as usize];
+                    let b = m.pos[m.to(m.next(h)) as usize];
+                    let w = (a - p).cross(&(b - p)).norm();
+                    weighted += ((p.coords + a.coords + b.coords) / 3.0) * w;
+                    area += w;
+                }
+                if area <= 0.0 {
+                    return (p, self.face_hint[v as usize]);
+                }
+                weighted / area - p.coords
+            }
+        };
         let len = normal.norm();
         if len > 0.0 {
             let nn = normal / len;
             u -= nn * nn.dot(&u);
         }
         self.reference.project_near(&(p + u), self.face_hint[v as usize])
+    }
+
+    /// The final length-equalising sweeps: [`Remesher::relax_and_project`] `sweeps` times with
+    /// the spring move ([`spring_move`]) instead of the centroid, rest length = the current mean
+    /// edge length (so the sweeps neither shrink nor inflate the mesh as a whole).
+    pub(super) fn equalize_lengths(&mut self, sweeps: u32) {
+        let (mut sum, mut n) = (0.0, 0usize);
+        for e in 0..self.mesh.n_edge_slots() as u32 {
+            if !self.mesh.edge_deleted(e) {
+                sum += self.mesh.edge_length(e);
+                n += 1;
+            }
+        }
+        if n == 0 {
+            return;
+        }
+        self.spring_rest = Some(sum / n as f64);
+        for _ in 0..sweeps {
+            self.relax_and_project();
+        }
+        self.spring_rest = None;
     }
 
     /// Relaxed position and arc-length parameter of boundary vertex `v`.
@@ -108,5 +136,27 @@ impl Remesher {
         let d_next = curve.forward(s, self.param[next as usize]);
         let s_new = curve.wrap(s + 0.5 * (d_next - d_prev));
         (curve.eval(s_new), s_new)
+    }
+}
+
+/// Displacement of interior vertex `v` that moves it toward equal edge lengths: each edge pulls (or
+/// pushes) `v` along itself by its excess over `rest`, averaged over the edges (a Jacobi step of the
+/// spring energy sum (|e| - rest)^2, the quantity the edge-length CoV measures).
+fn spring_move(m: &HalfEdgeMesh, v: u32, rest: f64) -> Vector {
+    let p = m.pos[v as usize];
+    let mut force = Vector::zeros();
+    let mut k = 0usize;
+    for h in m.outgoing(v) {
+        let d = m.pos[m.to(h) as usize] - p;
+        let l = d.norm();
+        if l > 0.0 {
+            force += d * ((l - rest) / l);
+            k += 1;
+        }
+    }
+    if k == 0 {
+        Vector::zeros()
+    } else {
+        force / k as f64
     }
 }
