@@ -12,8 +12,10 @@ use std::f64::consts::FRAC_PI_3;
 
 /// New faces of a flip must keep their normals within 60 degrees of both old faces' normals.
 const MIN_NORMAL_COSINE: f64 = 0.5;
-/// Minimum-angle gain (radians, about 3 degrees) that makes a valence-neutral flip worth it.
-const TIE_ANGLE_GAIN: f64 = 0.05;
+/// Minimum-angle gain (radians) that makes a valence-neutral flip worth it: any real gain. Measured at
+/// L = plan diagonal / 40 against 0.05 rad (3 degrees): saddle edge-length CoV 0.1006 -> 0.0973 (5-7
+/// dislocations glide further and annihilate: 161 -> 151 interior defects), other roofs within 0.001.
+const TIE_ANGLE_GAIN: f64 = 1e-6;
 /// Safety cap on flip sweeps.
 const MAX_SWEEPS: usize = 10;
 
