@@ -10,7 +10,7 @@
 //! | `case-study` | irregular, partly curved, about 36 m x 24 m | mm | free-form, rise about 4.5 m, 6 supports |
 //! | `dome` | circle, radius 15 m | m | spherical cap, rise 3 m |
 //! | `saddle` | skew quadrilateral, about 20 m x 16 m | m | hyperbolic paraboloid |
-//! | `courtyard` | rounded rectangle 30 m x 20 m with an elliptical opening | m | barrel vault with a hole |
+//! | `courtyard` | rounded rectangle 30 m x 20 m with an elliptical opening | m | barrel vault with a hole; curves tessellated at 20 degrees / 0.9 m |
 
 use crate::error::{Error, Result};
 use crate::mesh::{Point, TriMesh};
@@ -72,8 +72,27 @@ fn unknown_surface(name: &str) -> Error {
 /// A plan outline: sides that meet at corners, each side sampled as a dense polyline (corners at the
 /// side ends). Holes are closed loops without corners.
 struct Plan {
-    sides: Vec<Vec<[f64; 2]>>,
-    holes: Vec<Vec<[f64; 2]>>,
+    sides: Vec<Side>,
+    holes: Vec<Side>,
+}
+
+/// One side of the outline or one hole: a polyline, and whether the render mesh resamples it
+/// unevenly ([`resample_uneven`]) or takes its vertices as given (a curve already tessellated the way
+/// a render mesher does, see [`tessellate`]).
+struct Side {
+    points: Vec<[f64; 2]>,
+    resample: bool,
+}
+
+impl Side {
+    /// A dense polyline that the render mesh resamples unevenly.
+    fn sampled(points: Vec<[f64; 2]>) -> Self {
+        Side { points, resample: true }
+    }
+    /// A tessellated curve whose vertices the render mesh keeps.
+    fn as_given(points: Vec<[f64; 2]>) -> Self {
+        Side { points, resample: false }
+    }
 }
 
 /// Parameters of the render-mesh-like triangulation.
@@ -106,7 +125,10 @@ fn case_study() -> BuiltinSurface {
         .collect();
     let north_end = *north.last().unwrap();
     let plan = Plan {
-        sides: vec![line(south_start, east_start, 30), east, north, line(north_end, south_start, 30)],
+        sides: [line(south_start, east_start, 30), east, north, line(north_end, south_start, 30)]
+            .into_iter()
+            .map(Side::sampled)
+            .collect(),
         holes: vec![],
     };
     let height = |x: f64, y: f64| {
@@ -137,7 +159,7 @@ fn dome() -> BuiltinSurface {
             [r * a.cos(), r * a.sin()]
         })
         .collect();
-    let plan = Plan { sides: vec![circle], holes: vec![] };
+    let plan = Plan { sides: vec![Side::sampled(circle)], holes: vec![] };
     let height = move |x: f64, y: f64| (sphere_r * sphere_r - x * x - y * y).max(0.0).sqrt() - (sphere_r - rise);
     let mesh = render_mesh(&plan, &Sampling { boundary_spacing: 0.7, interior_spacing: [1.6, 0.45] }, height);
     let supports = supports_on_outline(&plan, &[0.0, 1.0 / 6.0, 2.0 / 6.0, 0.5, 4.0 / 6.0, 5.0 / 6.0], height);
@@ -153,7 +175,7 @@ fn dome() -> BuiltinSurface {
 
 fn saddle() -> BuiltinSurface {
     let c = [[0.0, 0.0], [20.0, 1.5], [19.0, 17.0], [-1.5, 15.0]];
-    let plan = Plan { sides: (0..4).map(|i| line(c[i], c[(i + 1) % 4], 20)).collect(), holes: vec![] };
+    let plan = Plan { sides: (0..4).map(|i| Side::sampled(line(c[i], c[(i + 1) % 4], 20))).collect(), holes: vec![] };
     let height = |x: f64, y: f64| 2.0 + 0.03 * (x - 9.0) * (y - 8.0) + 0.002 * x * x;
     let mesh = render_mesh(&plan, &Sampling { boundary_spacing: 0.6, interior_spacing: [1.5, 0.4] }, height);
     let supports = supports_on_outline(&plan, &[0.0, 0.25, 0.5, 0.75, 0.125, 0.625], height);
@@ -167,29 +189,54 @@ fn saddle() -> BuiltinSurface {
     }
 }
 
+/// Rounded rectangle 30 x 20 m (corner radius 3 m): four straight sides, four arcs; the arcs are
+/// tangent joins, so the outline has no sharp corner. The opening is an ellipse 8 m x 5 m. The
+/// curved parts come as a render mesher tessellates them (at most 20 degrees of turning and 0.9 m
+/// per segment: 6 segments per corner arc, 0.55 m at the ellipse's tips, 0.9 m on its flanks); the
+/// straight sides are resampled unevenly like the other roofs' outlines. The remesher keeps every
+/// vertex of such a polyline as a node (each turns by more than 2 degrees and they lie more than
+/// 0.51 L apart), so the remeshed outline is the input's. A finer tessellation would not be closer
+/// to the remeshed outline: chords of length about L cut a curve of radius R by L^2 / (8 R), more
+/// than 0.01 L wherever R < 12.5 L, and the ellipse's tips have R = 1.6 m = 1.7 L at the default L
+/// (measured: a 4 times finer tessellation leaves 0.045 L between the remeshed and the input
+/// hole). Inside, the lattice is 1.2 m x 0.45 m, finer along x than the other roofs' so that the
+/// Delaunay triangles span less than about 0.8 m across the vault's curvature (radius 16 m): the
+/// input then stays within 8.4 mm (0.0093 L) of the smooth roof, as a render mesh with a maximum
+/// edge-to-surface distance of about 1 cm would; with 1.8 m x 0.45 m its creases alone were
+/// 0.013 L off the smooth roof, more than the remesher's 0.01 L surface bar.
 fn courtyard() -> BuiltinSurface {
-    // Rounded rectangle 30 x 20 m (corner radius 3 m): four straight sides, four arcs; corners are
-    // tangent joins, so the outline has no sharp corner. The opening is an ellipse 8 m x 5 m.
     let (w, h, rr) = (30.0, 20.0, 3.0);
-    let mut outline: Vec<[f64; 2]> = Vec::new();
     let centres = [[w - rr, rr], [w - rr, h - rr], [rr, h - rr], [rr, rr]];
     let starts = [-0.5 * PI, 0.0, 0.5 * PI, PI];
+    let arc = |k: usize| {
+        tessellate(
+            |t| {
+                let a = starts[k] + 0.5 * PI * t;
+                [centres[k][0] + rr * a.cos(), centres[k][1] + rr * a.sin()]
+            },
+            TESSELLATION_MAX_TURN_DEG,
+            TESSELLATION_MAX_LENGTH,
+        )
+    };
+    let mut sides = Vec::new();
     for k in 0..4 {
-        for i in 0..=12 {
-            let a = starts[k] + 0.5 * PI * i as f64 / 12.0;
-            outline.push([centres[k][0] + rr * a.cos(), centres[k][1] + rr * a.sin()]);
-        }
+        let a = arc(k);
+        let next_start = arc((k + 1) % 4)[0];
+        let end = *a.last().unwrap();
+        sides.push(Side::as_given(a));
+        sides.push(Side::sampled(line(end, next_start, 30)));
     }
-    outline.push(outline[0]);
-    let hole: Vec<[f64; 2]> = (0..=80)
-        .map(|i| {
-            let a = 2.0 * PI * i as f64 / 80.0;
+    let hole = tessellate(
+        |t| {
+            let a = 2.0 * PI * t;
             [17.0 + 4.0 * a.cos(), 10.5 + 2.5 * a.sin()]
-        })
-        .collect();
-    let plan = Plan { sides: vec![outline], holes: vec![hole] };
+        },
+        TESSELLATION_MAX_TURN_DEG,
+        TESSELLATION_MAX_LENGTH,
+    );
+    let plan = Plan { sides, holes: vec![Side::as_given(hole)] };
     let height = |x: f64, y: f64| 3.0 + 2.5 * (PI * y / 20.0).sin() + 0.4 * (PI * x / 30.0).sin();
-    let mesh = render_mesh(&plan, &Sampling { boundary_spacing: 0.7, interior_spacing: [1.8, 0.45] }, height);
+    let mesh = render_mesh(&plan, &Sampling { boundary_spacing: 0.7, interior_spacing: [1.2, 0.45] }, height);
     let supports = supports_on_outline(&plan, &[0.05, 0.2, 0.35, 0.55, 0.7, 0.85], height);
     BuiltinSurface {
         name: "courtyard",
@@ -200,6 +247,13 @@ fn courtyard() -> BuiltinSurface {
         grid_length: 1.5,
     }
 }
+
+/// Angle tolerance of the courtyard's curve tessellation (degrees; below the remesher's 30-degree
+/// corner threshold, so the vertices are kinks, not corners).
+const TESSELLATION_MAX_TURN_DEG: f64 = 20.0;
+/// Maximum segment length of the courtyard's curve tessellation (metres; the default remeshing
+/// length there is 0.9 m).
+const TESSELLATION_MAX_LENGTH: f64 = 0.9;
 
 fn line(a: [f64; 2], b: [f64; 2], n: usize) -> Vec<[f64; 2]> {
     (0..=n)
@@ -249,6 +303,55 @@ fn resample_uneven(p: &[[f64; 2]], spacing: f64, phase: f64) -> Vec<[f64; 2]> {
     params.into_iter().map(|s| at_length(p, s)).collect()
 }
 
+impl Side {
+    /// The side's vertices in the render mesh: resampled with mean spacing `spacing` and `phase`
+    /// ([`resample_uneven`]), or as given.
+    fn sample(&self, spacing: f64, phase: f64) -> Vec<[f64; 2]> {
+        if self.resample {
+            resample_uneven(&self.points, spacing, phase)
+        } else {
+            self.points.clone()
+        }
+    }
+}
+
+/// Tessellates the plane curve `curve(t)`, `t` in [0, 1], as a render mesher with an angle tolerance
+/// and a maximum edge length does (Rhino's render-mesh "maximum angle" and "maximum edge length"
+/// settings): no segment turns the tangent by more than `max_turn_deg` or is longer than `max_length`,
+/// and the segments are spread evenly in the larger of the two measures (arc length / `max_length`,
+/// tangent turning / `max_turn_deg`), so tight bends get short segments and flat parts long ones.
+/// Returns the polyline from `curve(0)` to `curve(1)`.
+fn tessellate(curve: impl Fn(f64) -> [f64; 2], max_turn_deg: f64, max_length: f64) -> Vec<[f64; 2]> {
+    const FINE: usize = 20_000;
+    let fine: Vec<[f64; 2]> = (0..=FINE).map(|i| curve(i as f64 / FINE as f64)).collect();
+    let heading = |i: usize| (fine[i + 1][1] - fine[i][1]).atan2(fine[i + 1][0] - fine[i][0]);
+    let max_turn = max_turn_deg.to_radians();
+    let mut measure = vec![0.0];
+    for i in 0..FINE {
+        let ds = dist(fine[i], fine[i + 1]);
+        let turn = if i + 1 < FINE {
+            let d = heading(i + 1) - heading(i);
+            (d + PI).rem_euclid(2.0 * PI) - PI
+        } else {
+            0.0
+        };
+        measure.push(measure[i] + (ds / max_length).max(turn.abs() / max_turn));
+    }
+    let total = measure[FINE];
+    let n = total.ceil().max(1.0) as usize;
+    let mut out = vec![fine[0]];
+    let mut i = 0;
+    for k in 1..n {
+        let target = total * k as f64 / n as f64;
+        while measure[i + 1] < target {
+            i += 1;
+        }
+        out.push(fine[i + 1]);
+    }
+    out.push(fine[FINE]);
+    out
+}
+
 /// Deterministic jitter in [-0.5, 0.5) from two integers (a small integer hash, no RNG state).
 fn jitter(i: i64, j: i64, k: u64) -> f64 {
     let mut h = (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (j as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F) ^ k;
@@ -289,7 +392,7 @@ fn render_mesh(plan: &Plan, sampling: &Sampling, height: impl Fn(f64, f64) -> f6
     // Outline loop: each side resampled with its own phase, consecutive sides share their corner.
     let mut outline: Vec<[f64; 2]> = Vec::new();
     for (k, side) in plan.sides.iter().enumerate() {
-        let pts = resample_uneven(side, sampling.boundary_spacing, 1.3 * k as f64);
+        let pts = side.sample(sampling.boundary_spacing, 1.3 * k as f64);
         outline.extend_from_slice(&pts[..pts.len() - 1]);
     }
     let holes: Vec<Vec<[f64; 2]>> = plan
@@ -297,7 +400,7 @@ fn render_mesh(plan: &Plan, sampling: &Sampling, height: impl Fn(f64, f64) -> f6
         .iter()
         .enumerate()
         .map(|(k, h)| {
-            let mut pts = resample_uneven(h, sampling.boundary_spacing, 0.5 + k as f64);
+            let mut pts = h.sample(sampling.boundary_spacing, 0.5 + k as f64);
             pts.pop();
             pts
         })
@@ -398,7 +501,7 @@ fn faces_inside_constraints(n_vertices: usize, faces: Vec<[u32; 3]>, constraints
 
 /// Support points at the given fractions of the outline's length, lifted onto the surface.
 fn supports_on_outline(plan: &Plan, fractions: &[f64], height: impl Fn(f64, f64) -> f64) -> Vec<Point> {
-    let outline: Vec<[f64; 2]> = plan.sides.iter().flat_map(|s| s.iter().copied()).collect();
+    let outline: Vec<[f64; 2]> = plan.sides.iter().flat_map(|s| s.points.iter().copied()).collect();
     let total = polyline_length(&outline);
     fractions
         .iter()
@@ -443,6 +546,50 @@ mod tests {
     fn unknown_name_lists_known_ones() {
         let e = builtin("nope").unwrap_err();
         assert!(e.to_string().contains("case-study, dome, saddle, courtyard"));
+    }
+
+    #[test]
+    fn tessellation_keeps_the_angle_and_length_tolerances() {
+        // A quarter circle of radius 3: 4.71 m long, turning 90 degrees; 0.9 m decides: 6 segments.
+        let arc = tessellate(|t| [3.0 * (0.5 * PI * t).cos(), 3.0 * (0.5 * PI * t).sin()], 20.0, 0.9);
+        assert_eq!(arc.len(), 7);
+        for w in arc.windows(2) {
+            assert!((dist(w[0], w[1]) - 2.0 * 3.0 * (PI / 24.0).sin()).abs() < 1e-3, "{w:?}");
+        }
+        // A tight ellipse: the angle decides at the tips, the length on the flanks.
+        let e = tessellate(|t| [4.0 * (2.0 * PI * t).cos(), 2.5 * (2.0 * PI * t).sin()], 20.0, 0.9);
+        assert!(dist(e[0], *e.last().unwrap()) < 1e-12);
+        for i in 1..e.len() - 1 {
+            let turn = turning(e[i - 1], e[i], e[i + 1]);
+            assert!(turn <= 20.5, "vertex {i} turns {turn}");
+        }
+        assert!(e.windows(2).all(|w| dist(w[0], w[1]) <= 0.9 + 1e-9));
+        let tip = dist(e[0], e[1]);
+        let flank = dist(e[e.len() / 4], e[e.len() / 4 + 1]);
+        assert!(tip < 0.6 && flank > 0.8, "tip {tip}, flank {flank}");
+    }
+
+    #[test]
+    fn courtyard_curves_are_coarse_enough_to_be_remeshing_nodes() {
+        // Every vertex of the opening turns by 2 to 30 degrees (a kink, not a corner) and lies at least
+        // 0.51 L from the next at the default remeshing length L = plan diagonal / 40 (see `courtyard`).
+        let s = builtin("courtyard").unwrap();
+        let l = s.mesh.bbox().plan_diagonal() / 40.0;
+        let topo = s.mesh.topology().unwrap();
+        let curves = crate::mesh::BoundaryCurves::new(&s.mesh, &topo, 30.0);
+        let hole = (0..2).find(|&k| Some(k) != curves.outer).unwrap();
+        let lp = &curves.loops[hole];
+        for (i, &v) in lp.iter().enumerate() {
+            let next = s.mesh.positions[lp[(i + 1) % lp.len()] as usize];
+            assert!((s.mesh.positions[v as usize] - next).norm() > 0.51 * l, "hole vertex {i}");
+            assert!((2.0..30.0).contains(&curves.turning_deg[hole][i]), "hole vertex {i}");
+        }
+        assert!(curves.corners.is_empty());
+    }
+
+    fn turning(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+        let (u, v) = ([b[0] - a[0], b[1] - a[1]], [c[0] - b[0], c[1] - b[1]]);
+        (u[0] * v[1] - u[1] * v[0]).atan2(u[0] * v[0] + u[1] * v[1]).abs().to_degrees()
     }
 
     #[test]
