@@ -3,9 +3,9 @@
 //!
 //! Issue 3 asks, on every built-in roof at L = plan diagonal / 40 and 10 iterations, for edge-length
 //! CoV <= 0.075, min angle >= 25 deg, edges in [0.5 L, 1.6 L], distance to M1 <= 0.01 L and boundary
-//! Hausdorff <= 0.01 L. The assertions below check every bar that is met; where a figure misses the
-//! bar (see BENCHMARKS.md `## remesh` for the measured table) the test pins the measured level so a
-//! regression still fails, and the comment says so.
+//! Hausdorff <= 0.01 L. The assertions below check every bar on every roof except the CoV on the
+//! saddle and the courtyard, which miss it (see BENCHMARKS.md `## remesh` for the measured table):
+//! there the test pins the measured level so a regression still fails, and the comment says so.
 
 use shellgrid::mesh::{BoundaryCurves, Point, TriMesh, DEFAULT_FEATURE_ANGLE_DEG};
 use shellgrid::remesh::{mesh_quality, remesh, RemeshOptions, RemeshReport};
@@ -63,20 +63,16 @@ fn bars_on_every_builtin_roof() {
         );
         check_invariants(&s.mesh, &out, &r, l, name);
         assert!(r.quality.angle_min_deg >= 25.0, "{name}: min angle {}", r.quality.angle_min_deg);
-        // Issue bars where met; measured levels (pinned against regressions) where not:
-        // CoV 0.075 is met on case-study (0.0745) and dome (0.069); saddle 0.106 and courtyard 0.112
-        // (pymeshlab: 0.137 and 0.113 on the same inputs). Surface distance 0.01 L is met on dome and
-        // saddle; the case-study's height field has a crease along y = 0 that flat faces cut (0.066 L),
-        // courtyard's boundary chords cut its coarse hole polyline (0.025 L, boundary 0.032 L).
-        let (cov, surface, boundary) = match name {
-            "case-study" => (0.075, 0.07, 0.01),
-            "dome" => (0.075, 0.01, 0.01),
-            "saddle" => (0.11, 0.01, 0.01),
-            _ => (0.115, 0.03, 0.035),
+        assert!(r.surface_distance_max <= 0.01 * l, "{name}: surface {}", r.surface_distance_max / l);
+        assert!(r.boundary_deviation_max <= 0.01 * l, "{name}: boundary {}", r.boundary_deviation_max / l);
+        // CoV 0.075 is met on case-study (0.068) and dome (0.068); saddle (0.097) and courtyard (0.105)
+        // miss it (pymeshlab: 0.137 and 0.11 on the same inputs): measured levels pinned there.
+        let cov = match name {
+            "saddle" => 0.1,
+            "courtyard" => 0.107,
+            _ => 0.075,
         };
         assert!(r.quality.edge_length_cov <= cov, "{name}: CoV {}", r.quality.edge_length_cov);
-        assert!(r.surface_distance_max <= surface * l, "{name}: surface {}", r.surface_distance_max / l);
-        assert!(r.boundary_deviation_max <= boundary * l, "{name}: boundary {}", r.boundary_deviation_max / l);
     }
 }
 
@@ -156,20 +152,21 @@ fn adversarial_inputs_give_valid_isotropic_meshes() {
     for (what, mesh, l) in cases {
         let (out, r) = run(&mesh, l);
         println!(
-            "{what}: faces {} cov {:.4} min angle {:.2} boundary {:.4} L",
+            "{what}: faces {} cov {:.4} min angle {:.2} surface {:.4} L boundary {:.4} L",
             r.faces,
             r.quality.edge_length_cov,
             r.quality.angle_min_deg,
+            r.surface_distance_max / l,
             r.boundary_deviation_max / l
         );
         check_invariants(&mesh, &out, &r, l, what);
         assert!(r.quality.angle_min_deg >= 25.0, "{what}: min angle {}", r.quality.angle_min_deg);
-        // Measured 0.10-0.13: inputs that need mostly splits keep seams along their old long edges;
-        // the fan's 50-gon outline pins nodes every 1.26 L.
-        assert!(r.quality.edge_length_cov <= 0.14, "{what}: CoV {}", r.quality.edge_length_cov);
+        // Measured 0.114-0.129 (pinned): inputs that need mostly splits keep 5-7 defects along their
+        // old long edges; the fan's 50-gon outline pins nodes every 1.26 L.
+        assert!(r.quality.edge_length_cov <= 0.13, "{what}: CoV {}", r.quality.edge_length_cov);
         assert!(r.boundary_deviation_max <= 0.01 * l, "{what}: boundary {}", r.boundary_deviation_max / l);
-        // Flat faces bridging the creases of the coarse curved grid measure 0.013 L there.
-        assert!(r.surface_distance_max <= 0.02 * l, "{what}: surface {}", r.surface_distance_max / l);
+        // Flat faces bridging the creases of the coarse curved grid measure 0.011 L there (pinned).
+        assert!(r.surface_distance_max <= 0.012 * l, "{what}: surface {}", r.surface_distance_max / l);
         // Area is kept (planar or gently curved inputs, boundary on the original outline).
         assert!((out.area() - mesh.area()).abs() <= 0.01 * mesh.area(), "{what}: area");
     }
