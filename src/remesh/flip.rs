@@ -12,10 +12,12 @@ use std::f64::consts::FRAC_PI_3;
 
 /// New faces of a flip must keep their normals within 60 degrees of both old faces' normals.
 const MIN_NORMAL_COSINE: f64 = 0.5;
-/// Minimum-angle gain (radians) that makes a valence-neutral flip worth it: any real gain. Measured at
-/// L = plan diagonal / 40 against 0.05 rad (3 degrees): saddle edge-length CoV 0.1006 -> 0.0973 (5-7
-/// dislocations glide further and annihilate: 161 -> 151 interior defects), other roofs within 0.001.
-const TIE_ANGLE_GAIN: f64 = 1e-6;
+/// Gain in the cosine of the smaller minimum angle of a flip's two faces that makes an angle-driven
+/// flip (and a valence-neutral one) worth it: any real gain. Measured at L = plan diagonal / 40 for
+/// the valence-neutral flips against a gain of 0.05 rad (3 degrees): saddle edge-length CoV 0.1006 ->
+/// 0.0973 (5-7 dislocations glide further and annihilate: 161 -> 151 interior defects), other roofs
+/// within 0.001. Angles are compared through their cosines, so no `acos` is evaluated.
+const MIN_COSINE_GAIN: f64 = 1e-9;
 /// Safety cap on flip sweeps.
 const MAX_SWEEPS: usize = 10;
 
@@ -78,13 +80,11 @@ impl Remesher {
                 // No boundary vertex below its target: that would make an ear (a face with two
                 // boundary edges) at a vertex whose angle needs more faces.
                 let below = |i: usize| dev[i] <= 0 && self.mesh.is_boundary_vertex(q[i]);
-                // Equal valence energy: flip when it clearly raises the minimum angle, which lets
+                // Equal valence energy: flip when it raises the minimum angle, which lets
                 // 5-7 dislocations glide (and annihilate) instead of freezing.
                 let tie = after == before && {
                     let p = q.map(|v| self.mesh.pos[v as usize]);
-                    let b = min_angle(&p[0], &p[1], &p[2]).min(min_angle(&p[1], &p[0], &p[3]));
-                    let a = min_angle(&p[0], &p[3], &p[2]).min(min_angle(&p[3], &p[1], &p[2]));
-                    a > b + TIE_ANGLE_GAIN
+                    flip_raises_min_angle(&p)
                 };
                 if (after < before || tie)
                     && !below(0)
@@ -119,9 +119,7 @@ impl Remesher {
                 }
                 let q = self.quad(e);
                 let p = q.map(|v| self.mesh.pos[v as usize]);
-                let before = min_angle(&p[0], &p[1], &p[2]).min(min_angle(&p[1], &p[0], &p[3]));
-                let after = min_angle(&p[0], &p[3], &p[2]).min(min_angle(&p[3], &p[1], &p[2]));
-                if after > before + 1e-6 && self.mesh.is_flip_ok(e) && self.flip_geometry_ok(q) {
+                if flip_raises_min_angle(&p) && self.mesh.is_flip_ok(e) && self.flip_geometry_ok(q) {
                     self.mesh.flip(e);
                     flips += 1;
                 }
@@ -135,16 +133,25 @@ impl Remesher {
     }
 }
 
-/// Smallest interior angle of triangle (a, b, c), radians (one `acos`: the smallest angle has the
-/// largest cosine).
-pub(super) fn min_angle(a: &Point, b: &Point, c: &Point) -> f64 {
+/// True when flipping the edge `p[0]-p[1]` of the quad `p` (opposite vertices `p[2]` left, `p[3]`
+/// right) raises the smaller of the two faces' minimum angles by more than [`MIN_COSINE_GAIN`] in
+/// cosine.
+fn flip_raises_min_angle(p: &[Point; 4]) -> bool {
+    let before = max_cosine(&p[0], &p[1], &p[2]).max(max_cosine(&p[1], &p[0], &p[3]));
+    let after = max_cosine(&p[0], &p[3], &p[2]).max(max_cosine(&p[3], &p[1], &p[2]));
+    after < before - MIN_COSINE_GAIN
+}
+
+/// Cosine of the smallest interior angle of triangle (a, b, c) (the largest of the three cosines);
+/// 1 for a triangle with a zero-length edge.
+pub(super) fn max_cosine(a: &Point, b: &Point, c: &Point) -> f64 {
     let (ab, ac, bc) = (b - a, c - a, c - b);
     let (lab, lac, lbc) = (ab.norm(), ac.norm(), bc.norm());
     if lab == 0.0 || lac == 0.0 || lbc == 0.0 {
-        return 0.0;
+        return 1.0;
     }
     let cos_a = ab.dot(&ac) / (lab * lac);
     let cos_b = -ab.dot(&bc) / (lab * lbc);
     let cos_c = ac.dot(&bc) / (lac * lbc);
-    cos_a.max(cos_b).max(cos_c).clamp(-1.0, 1.0).acos()
+    cos_a.max(cos_b).max(cos_c).clamp(-1.0, 1.0)
 }

@@ -44,7 +44,7 @@ impl Remesher {
                 } else {
                     let (p, f) = self.interior_update(v, &normal[v as usize]);
                     if self.final_phase
-                        && self.local_min_angle(v, &p) < self.local_min_angle(v, &m.pos[v as usize]).min(ANGLE_GUARD)
+                        && self.local_max_cosine(v, &p) > self.local_max_cosine(v, &m.pos[v as usize]).max(ANGLE_GUARD.cos())
                     {
                         return None;
                     }
@@ -61,16 +61,16 @@ impl Remesher {
         }
     }
 
-    /// Smallest angle (radians) of the faces around vertex `v` if it stood at `p`.
-    fn local_min_angle(&self, v: u32, p: &Point) -> f64 {
+    /// Cosine of the smallest angle of the faces around vertex `v` if it stood at `p`.
+    fn local_max_cosine(&self, v: u32, p: &Point) -> f64 {
         let m = &self.mesh;
-        let mut lo = f64::INFINITY;
+        let mut hi = f64::NEG_INFINITY;
         for h in m.outgoing(v) {
             let a = m.pos[m.to(h) as usize];
             let b = m.pos[m.to(m.next(h)) as usize];
-            lo = lo.min(super::flip::min_angle(p, &a, &b));
+            hi = hi.max(super::flip::max_cosine(p, &a, &b));
         }
-        lo
+        hi
     }
 
     /// Relaxed and projected position of interior vertex `v`, with its M1 face.
