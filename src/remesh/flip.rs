@@ -142,16 +142,21 @@ fn flip_raises_min_angle(p: &[Point; 4]) -> bool {
     after < before - MIN_COSINE_GAIN
 }
 
-/// Cosine of the smallest interior angle of triangle (a, b, c) (the largest of the three cosines);
-/// 1 for a triangle with a zero-length edge.
+/// Cosine of the smallest interior angle of triangle (a, b, c); 1 for a triangle with a zero-length
+/// edge. The smallest angle is opposite the shortest edge, so one law-of-cosines evaluation (one
+/// square root) gives it.
 pub(super) fn max_cosine(a: &Point, b: &Point, c: &Point) -> f64 {
-    let (ab, ac, bc) = (b - a, c - a, c - b);
-    let (lab, lac, lbc) = (ab.norm(), ac.norm(), bc.norm());
-    if lab == 0.0 || lac == 0.0 || lbc == 0.0 {
+    let (ab, bc, ca) = ((b - a).norm_squared(), (c - b).norm_squared(), (a - c).norm_squared());
+    // `short` is the shortest edge's squared length, `s1`, `s2` the other two.
+    let (short, s1, s2) = if ab <= bc && ab <= ca {
+        (ab, bc, ca)
+    } else if bc <= ca {
+        (bc, ca, ab)
+    } else {
+        (ca, ab, bc)
+    };
+    if short == 0.0 {
         return 1.0;
     }
-    let cos_a = ab.dot(&ac) / (lab * lac);
-    let cos_b = -ab.dot(&bc) / (lab * lbc);
-    let cos_c = ac.dot(&bc) / (lac * lbc);
-    cos_a.max(cos_b).max(cos_c).clamp(-1.0, 1.0)
+    ((s1 + s2 - short) / (2.0 * (s1 * s2).sqrt())).clamp(-1.0, 1.0)
 }

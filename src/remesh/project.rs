@@ -135,8 +135,14 @@ impl Reference {
         for _ in 0..MAX_WALK_STEPS {
             let corners = mesh.triangles[face as usize];
             let mut best = (f64::INFINITY, face, *p, [0.0; 3]);
-            for &c in &corners {
+            for (k, &c) in corners.iter().enumerate() {
                 for &f in &self.star[self.star_start[c as usize] as usize..self.star_start[c as usize + 1] as usize] {
+                    // A face around an earlier corner too was examined already (same order as
+                    // without this test, so the same result, with a third of the closest-point work).
+                    let t = mesh.triangles[f as usize];
+                    if corners[..k].iter().any(|c| t.contains(c)) {
+                        continue;
+                    }
                     let [a, b, cc] = mesh.corners(f as usize);
                     let (q, bary) = closest_point_on_triangle(p, &a, &b, &cc);
                     let d = (q - p).norm_squared();
