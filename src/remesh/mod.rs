@@ -8,7 +8,9 @@
 //!    breaks the link condition (`collapse.rs`),
 //! 3. flip edges that bring vertex valences closer to their targets: 6 inside, and on the boundary
 //!    one more than the number of 60-degree wedges in the vertex's interior angle (4 on a straight
-//!    boundary, 2 at a sharp corner) (`flip.rs`),
+//!    boundary, 2 at a sharp corner), then collapse interior edges shorter than L whose collapse
+//!    lowers the valence energy (5-5 or 5-6 pairs facing 7s, which flips cannot remove) (`flip.rs`,
+//!    `collapse.rs`),
 //! 4. tangential relaxation: area-weighted centroid, tangential component only (`relax.rs`),
 //! 5. projection onto M1 (`project.rs`).
 //!
@@ -20,7 +22,9 @@
 //! polyline instead of cutting its kinks. After the collapses each boundary run between locked
 //! vertices gets `round(length / L)` edges (`boundary.rs`). A final pass flips edges whose flip raises the smaller
 //! of the two triangles' minimum angles (caps and needles left by the valence flips), relaxes twice
-//! more and flips again.
+//! more and flips again; then four length-equalising sweeps (each vertex pulled along its edges by
+//! their excess over the mean length, tangentially, then projected) and the angle flips once more.
+//! These extra sweeps come after the `iterations` outer iterations and do not count as iterations.
 //!
 //! Ears (a face with two boundary edges at a non-corner vertex) are avoided: a flip never leaves a
 //! boundary vertex with fewer edges than its target allows, and the link condition refuses collapses

@@ -44,7 +44,8 @@ impl Remesher {
                 } else {
                     let (p, f) = self.interior_update(v, &normal[v as usize]);
                     if self.final_phase
-                        && self.local_max_cosine(v, &p) > self.local_max_cosine(v, &m.pos[v as usize]).max(ANGLE_GUARD.cos())
+                        && self.local_max_cosine(v, &p)
+                            > self.local_max_cosine(v, &m.pos[v as usize]).max(ANGLE_GUARD.cos())
                     {
                         return None;
                     }
