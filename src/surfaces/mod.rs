@@ -201,9 +201,9 @@ fn saddle() -> BuiltinSurface {
 /// (measured: a 4 times finer tessellation leaves 0.045 L between the remeshed and the input
 /// hole). Inside, the lattice is 1.2 m x 0.45 m, finer along x than the other roofs' so that the
 /// Delaunay triangles span less than about 0.8 m across the vault's curvature (radius 16 m): the
-/// input then stays within 8.4 mm (0.0093 L) of the smooth roof, as a render mesh with a maximum
-/// edge-to-surface distance of about 1 cm would; with 1.8 m x 0.45 m its creases alone were
-/// 0.013 L off the smooth roof, more than the remesher's 0.01 L surface bar.
+/// input's edge midpoints then stay within 8.4 mm (0.0093 L) of the smooth roof, as a render mesh
+/// with a maximum edge-to-surface distance of about 1 cm would; with 1.8 m x 0.45 m they were up to
+/// 0.015 L off, more than the remesher's 0.01 L surface bar.
 fn courtyard() -> BuiltinSurface {
     let (w, h, rr) = (30.0, 20.0, 3.0);
     let centres = [[w - rr, rr], [w - rr, h - rr], [rr, h - rr], [rr, rr]];
