@@ -7,8 +7,9 @@
 //! which keeps them on the outline, between their neighbours, and evens out the boundary spacing.
 //! All updates are computed from the old positions (Jacobi), in parallel, then applied: the result
 //! does not depend on the thread count. After the last iteration, length-equalising sweeps
-//! ([`Remesher::equalize_lengths`]) replace the centroid by a spring move toward equal edge lengths. In the final sweeps an angle guard ([`ANGLE_GUARD`]) keeps
-//! vertices whose move would open a sliver.
+//! ([`Remesher::equalize_lengths`]) replace the centroid by a spring move toward equal edge lengths.
+//! In the final sweeps an angle guard ([`ANGLE_GUARD`]) keeps vertices whose move would open a
+//! sliver.
 
 use super::halfedge::HalfEdgeMesh;
 use super::{Remesher, INVALID};
