@@ -8,7 +8,9 @@
 //!    breaks the link condition (`collapse.rs`),
 //! 3. flip edges that bring vertex valences closer to their targets: 6 inside, and on the boundary
 //!    one more than the number of 60-degree wedges in the vertex's interior angle (4 on a straight
-//!    boundary, 2 at a sharp corner) (`flip.rs`),
+//!    boundary, 2 at a sharp corner), then collapse interior edges shorter than L whose collapse
+//!    lowers the valence energy (5-5 or 5-6 pairs facing 7s, which flips cannot remove) (`flip.rs`,
+//!    `collapse.rs`),
 //! 4. tangential relaxation: area-weighted centroid, tangential component only (`relax.rs`),
 //! 5. projection onto M1 (`project.rs`).
 //!
@@ -20,7 +22,9 @@
 //! polyline instead of cutting its kinks. After the collapses each boundary run between locked
 //! vertices gets `round(length / L)` edges (`boundary.rs`). A final pass flips edges whose flip raises the smaller
 //! of the two triangles' minimum angles (caps and needles left by the valence flips), relaxes twice
-//! more and flips again.
+//! more and flips again; then four length-equalising sweeps (each vertex pulled along its edges by
+//! their excess over the mean length, tangentially, then projected) and the angle flips once more.
+//! These extra sweeps come after the `iterations` outer iterations and do not count as iterations.
 //!
 //! Ears (a face with two boundary edges at a non-corner vertex) are avoided: a flip never leaves a
 //! boundary vertex with fewer edges than its target allows, and the link condition refuses collapses
@@ -111,6 +115,8 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
     for _ in 0..FINAL_RELAXATION_SWEEPS {
         r.relax_and_project();
     }
+    r.improve_angles();
+    r.equalize_lengths(LENGTH_SWEEPS);
     r.improve_angles();
     let (out, map) = r.mesh.to_trimesh();
     let mut tracked: Vec<u32> = r.tracked.iter().map(|&v| map[v as usize]).collect();
@@ -221,6 +227,12 @@ fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, loc
 /// angle-improving flips.
 const FINAL_RELAXATION_SWEEPS: u32 = 2;
 
+/// Length-equalising sweeps after the final relaxation ([`Remesher::equalize_lengths`]), each
+/// followed by projection; measured at L = plan diagonal / 40 (edge-length CoV, without -> with 4
+/// sweeps): saddle 0.1036 -> 0.1006, courtyard 0.1094 -> 0.1063; 10 sweeps gain 0.001 more at
+/// 3% of the run time per sweep, 20 sweeps less than 0.001 beyond that.
+const LENGTH_SWEEPS: u32 = 4;
+
 /// Smallest number of vertices (or samples) a parallel task handles: below it rayon's task overhead
 /// outweighs the work, so small meshes run on one thread.
 const PARALLEL_CHUNK: usize = 4096;
@@ -252,6 +264,8 @@ pub(crate) struct Remesher {
     target: f64,
     /// Set for the relaxation sweeps after the last flips (enables the angle guard of `relax.rs`).
     final_phase: bool,
+    /// Set during [`Remesher::equalize_lengths`]: the spring rest length (model units).
+    spring_rest: Option<f64>,
 }
 
 impl Remesher {
@@ -288,6 +302,7 @@ impl Remesher {
             low: 4.0 / 5.0 * l,
             target: l,
             final_phase: false,
+            spring_rest: None,
         }
     }
 
@@ -296,6 +311,9 @@ impl Remesher {
         self.collapse_short_edges();
         self.balance_boundary();
         self.equalize_valences();
+        if self.collapse_for_valence() > 0 {
+            self.equalize_valences();
+        }
         self.compact();
         for _ in 0..relaxation_steps {
             self.relax_and_project();
