@@ -841,7 +841,7 @@ typedef struct SgStructureParams {
    */
   uint32_t buckling_modes;
   /**
-   * Elements per member in the buckling analysis (default 2).
+   * Elements per member in the buckling analysis, 1 to 8 (default 2).
    */
   uint32_t buckling_subdivisions;
   /**

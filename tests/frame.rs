@@ -437,8 +437,13 @@ fn bad_input_gives_typed_errors() {
         analyze_frame(&bad, &BucklingOptions::default()),
         Err(Error::FrameLoad { case: 0, index: 0, .. })
     ));
-    assert!(matches!(
-        analyze_frame(&column(3.0, 1), &BucklingOptions { modes: 1, subdivisions: 0, ..Default::default() }),
-        Err(Error::InvalidArgument { .. })
-    ));
+    // subdivisions: 1 to 8
+    for subdivisions in [0, 9, usize::MAX] {
+        assert!(matches!(
+            analyze_frame(&column(3.0, 1), &BucklingOptions { modes: 1, subdivisions, ..Default::default() }),
+            Err(Error::InvalidArgument { .. })
+        ));
+    }
+    let most = BucklingOptions { modes: 1, subdivisions: 8, ..Default::default() };
+    assert!(analyze_frame(&column(3.0, 1), &most).is_ok());
 }

@@ -68,7 +68,7 @@ pub struct SgStructureParams {
     pub support_tolerance: f64,
     /// Buckling modes to compute (default 0 = none).
     pub buckling_modes: u32,
-    /// Elements per member in the buckling analysis (default 2).
+    /// Elements per member in the buckling analysis, 1 to 8 (default 2).
     pub buckling_subdivisions: u32,
     /// 1: keep the torsional term of Kg with I_p = Iy + Iz; 0: omit it (default).
     pub kg_torsion_polar: i32,

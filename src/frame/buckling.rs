@@ -28,12 +28,17 @@ use faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::Serialize;
 
+/// Largest accepted [`BucklingOptions::subdivisions`]: each member's interior block
+/// (`6 (s - 1)` square) is kept dense, so the memory grows with `s^2` per member, and the Euler load
+/// has converged long before.
+pub(crate) const MAX_SUBDIVISIONS: usize = 8;
+
 /// Buckling analysis settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BucklingOptions {
     /// Number of lowest positive buckling factors wanted (0 = no buckling analysis).
     pub modes: usize,
-    /// Elements per member (>= 1; >= 2 recommended).
+    /// Elements per member, 1 to 8 (2 recommended: within 0.5 % of the Euler load).
     pub subdivisions: usize,
     /// Treatment of the torsional term of Kg.
     pub torsion: KgTorsion,
@@ -311,7 +316,7 @@ impl PreparedFrame {
     /// `static_result` (its axial forces build Kg).
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] for `subdivisions == 0`, singularity errors of the subdivided
+    /// [`Error::InvalidArgument`] for `subdivisions` outside 1..=8, singularity errors of the subdivided
     /// model, [`Error::BucklingNotConverged`] when no mode converged.
     pub fn buckling(
         &self,
@@ -319,8 +324,11 @@ impl PreparedFrame {
         static_result: &CaseResult,
         opts: &BucklingOptions,
     ) -> Result<BucklingResult> {
-        if opts.subdivisions == 0 {
-            return Err(Error::invalid("buckling subdivisions", "must be >= 1"));
+        if opts.subdivisions == 0 || opts.subdivisions > MAX_SUBDIVISIONS {
+            return Err(Error::invalid(
+                "buckling subdivisions",
+                format!("{} is outside 1..={} (2 is the default)", opts.subdivisions, MAX_SUBDIVISIONS),
+            ));
         }
         let axial: Vec<f64> = static_result.member_forces.iter().map(|f| f[6]).collect();
         let sub = Subdivided::new(self, &axial, opts.subdivisions)?;

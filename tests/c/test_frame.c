@@ -186,6 +186,9 @@ int main(void) {
     CHECK_STATUS(run(bad), SG_ERR_INVALID_ARGUMENT);
     bad = p; bad.buckling_modes = 1; bad.buckling_subdivisions = 0;
     CHECK_STATUS(run(bad), SG_ERR_INVALID_ARGUMENT);
+    bad = p; bad.buckling_modes = 1; bad.buckling_subdivisions = 9; /* at most 8 */
+    CHECK_STATUS(run(bad), SG_ERR_INVALID_ARGUMENT);
+    CHECK_MESSAGE_CONTAINS("subdivisions");
 
     /* supports */
     double far[3 * 6];
