@@ -105,28 +105,35 @@ impl Remesher {
 
     /// Moving `v` onto `into` creates no edge longer than the high threshold and folds no face.
     fn collapse_geometry_ok(&self, v: u32, into: u32) -> bool {
+        self.fan_survives_move(v, into, &self.mesh.pos[into as usize])
+    }
+
+    /// Moving vertex `x` to `p` (merging it with its neighbour `other`) leaves no edge of its fan
+    /// longer than the high threshold and no surviving face of its fan with a normal turned by more
+    /// than 60 degrees (faces through `other` vanish with the collapse; boundary half-edges have no
+    /// face).
+    fn fan_survives_move(&self, x: u32, other: u32, p: &Point) -> bool {
         let m = &self.mesh;
-        let p0 = m.pos[v as usize];
-        let p1 = m.pos[into as usize];
-        for a in m.outgoing(v) {
+        let p0 = m.pos[x as usize];
+        for a in m.outgoing(x) {
             let w = m.to(a);
-            if w == into {
+            if w == other {
                 continue;
             }
             let pw = m.pos[w as usize];
-            if (pw - p1).norm() > self.high {
+            if (pw - p).norm() > self.high {
                 return false;
             }
             if m.is_boundary_halfedge(a) {
                 continue;
             }
-            let x = m.to(m.next(a));
-            if x == into {
+            let y = m.to(m.next(a));
+            if y == other {
                 continue;
             }
-            let px = m.pos[x as usize];
-            let old = (pw - p0).cross(&(px - p0));
-            let new = (pw - p1).cross(&(px - p1));
+            let py = m.pos[y as usize];
+            let old = (pw - p0).cross(&(py - p0));
+            let new = (pw - p).cross(&(py - p));
             if new.dot(&old) <= MIN_NORMAL_COSINE * new.norm() * old.norm() {
                 return false;
             }
@@ -194,30 +201,6 @@ impl Remesher {
     /// Merging `v` and `into` at point `p` creates no edge longer than the high threshold and folds
     /// no face (each surviving face keeps its normal within 60 degrees).
     fn collapse_geometry_at(&self, v: u32, into: u32, p: &Point) -> bool {
-        let m = &self.mesh;
-        for (x, other) in [(v, into), (into, v)] {
-            let p0 = m.pos[x as usize];
-            for a in m.outgoing(x) {
-                let w = m.to(a);
-                if w == other {
-                    continue;
-                }
-                let pw = m.pos[w as usize];
-                if (pw - p).norm() > self.high {
-                    return false;
-                }
-                let y = m.to(m.next(a));
-                if y == other {
-                    continue;
-                }
-                let py = m.pos[y as usize];
-                let old = (pw - p0).cross(&(py - p0));
-                let new = (pw - p).cross(&(py - p));
-                if new.dot(&old) <= MIN_NORMAL_COSINE * new.norm() * old.norm() {
-                    return false;
-                }
-            }
-        }
-        true
+        self.fan_survives_move(v, into, p) && self.fan_survives_move(into, v, p)
     }
 }
