@@ -82,7 +82,7 @@ fn assert_injective(f: &Flattening, what: &str) {
 /// libigl 2.6.3 ARAP (harmonic start, 100 iterations, one pinned vertex) edge-length rms error on the
 /// built-in meshes, measured with `bench/flatten_vs_libigl.py`.
 const LIBIGL_ARAP_RMS: [(&str, f64); 4] =
-    [("case-study", 0.00705042), ("dome", 0.00784409), ("saddle", 0.00375464), ("courtyard", 0.00123010)];
+    [("case-study", 0.00591730), ("dome", 0.00784409), ("saddle", 0.00375464), ("courtyard", 0.00123010)];
 
 #[test]
 fn every_builtin_roof_flattens_injectively_and_as_well_as_libigl() {
