@@ -1,6 +1,6 @@
 //! Sparse assembly: DOF numbering in elimination order (restrained DOFs eliminated), the
-//! lower-triangular CSC pattern of the stiffness matrix built once per topology, and a slot map so
-//! that every later assembly is a plain scatter of element matrices (no sorting).
+//! lower-triangular CSC pattern of the stiffness matrix built once per topology, and per-element
+//! block offsets so that every later assembly is a plain scatter of element matrices (no sorting).
 //!
 //! The fill-reducing ordering (AMD on the node graph, each node's DOFs kept together) is applied
 //! when the equations are numbered, so the matrix handed to the Cholesky factorisation is already
