@@ -279,6 +279,21 @@ mod tests {
     }
 
     #[test]
+    fn validate_with_topology_returns_the_mesh_topology() {
+        for name in crate::surfaces::NAMES {
+            let mesh = &crate::surfaces::builtin_cached(name).unwrap().mesh;
+            let (info, topo) = mesh.validate_with_topology().unwrap();
+            assert_eq!(info, mesh.validate().unwrap(), "{name}");
+            assert_eq!(topo, mesh.topology().unwrap(), "{name}");
+            assert_eq!(topo.edges, mesh.edges(), "{name}: the frame members come from these edges");
+        }
+        assert!(square().validate_with_topology().is_ok());
+        let mut flipped = square();
+        flipped.triangles[1].swap(0, 1);
+        assert!(flipped.validate_with_topology().is_err());
+    }
+
+    #[test]
     fn areas_normals_edges_euler() {
         let m = square();
         assert!((m.area() - 1.0).abs() < 1e-15);
