@@ -4,36 +4,17 @@
 //! `cargo bench --bench flatten`
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use shellgrid::mesh::{Point, TriMesh};
+use shellgrid::mesh::TriMesh;
 use shellgrid::{flatten, surfaces, FlattenOptions};
-use std::collections::BTreeMap;
 use std::hint::black_box;
 use std::time::Duration;
-
-/// Splits every face into four at its edge midpoints (the surface is unchanged).
-fn split_1_to_4(m: &TriMesh) -> TriMesh {
-    let mut positions = m.positions.clone();
-    let mut midpoint: BTreeMap<[u32; 2], u32> = BTreeMap::new();
-    let mut mid = |a: u32, b: u32, positions: &mut Vec<Point>| {
-        *midpoint.entry([a.min(b), a.max(b)]).or_insert_with(|| {
-            positions.push(Point::from((positions[a as usize].coords + positions[b as usize].coords) * 0.5));
-            positions.len() as u32 - 1
-        })
-    };
-    let mut triangles = Vec::with_capacity(4 * m.n_faces());
-    for &[a, b, c] in &m.triangles {
-        let (ab, bc, ca) = (mid(a, b, &mut positions), mid(b, c, &mut positions), mid(c, a, &mut positions));
-        triangles.extend([[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]);
-    }
-    TriMesh::new(positions, triangles)
-}
 
 fn bench_flatten(c: &mut Criterion) {
     let mut group = c.benchmark_group("flatten");
     group.sample_size(20).measurement_time(Duration::from_secs(4));
     let mut meshes: Vec<(String, TriMesh)> =
         surfaces::NAMES.iter().map(|n| (n.to_string(), surfaces::builtin_cached(n).unwrap().mesh.clone())).collect();
-    let split = split_1_to_4(&surfaces::builtin_cached("case-study").unwrap().mesh);
+    let split = surfaces::builtin_cached("case-study").unwrap().mesh.split_1_to_4();
     meshes.push((format!("case-study-x4-{}f", split.n_faces()), split));
     for (name, mesh) in &meshes {
         group.bench_with_input(BenchmarkId::from_parameter(name), mesh, |b, m| {

@@ -8,10 +8,8 @@
 //! 1-to-4 once or twice, `NAME-x4.obj` / `NAME-x16.obj`: saddle 4.6k, courtyard 6.2k, case study 7.7k
 //! and 30.8k, dome 33k faces. It prints one JSON line per mesh: file, faces, seconds (best of 3) and the report.
 
-use shellgrid::mesh::{Point, TriMesh};
+use shellgrid::mesh::TriMesh;
 use shellgrid::{flatten, FlattenOptions};
-use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::Path;
 
 fn main() {
@@ -24,13 +22,13 @@ fn main() {
     for (name, splits) in [("saddle", 1), ("courtyard", 1), ("case-study", 1), ("case-study", 2), ("dome", 2)] {
         let mut m = shellgrid::surfaces::builtin_cached(name).unwrap().mesh.clone();
         for _ in 0..splits {
-            m = split_1_to_4(&m);
+            m = m.split_1_to_4();
         }
         meshes.push((format!("{name}-x{}", 4usize.pow(splits)), m));
     }
     for (name, mesh) in &meshes {
         let path = Path::new(&out).join(format!("{name}.obj"));
-        std::fs::write(&path, obj(mesh)).expect("write OBJ");
+        shellgrid::mesh::io::write_mesh(&path, mesh).expect("write OBJ");
         let mut best = f64::INFINITY;
         let mut report = None;
         for _ in 0..3 {
@@ -44,33 +42,4 @@ fn main() {
         });
         println!("{line}");
     }
-}
-
-/// Splits every face into four at its edge midpoints (the surface is unchanged).
-fn split_1_to_4(m: &TriMesh) -> TriMesh {
-    let mut positions = m.positions.clone();
-    let mut midpoint: BTreeMap<[u32; 2], u32> = BTreeMap::new();
-    let mut mid = |a: u32, b: u32, positions: &mut Vec<Point>| {
-        *midpoint.entry([a.min(b), a.max(b)]).or_insert_with(|| {
-            positions.push(Point::from((positions[a as usize].coords + positions[b as usize].coords) * 0.5));
-            positions.len() as u32 - 1
-        })
-    };
-    let mut triangles = Vec::with_capacity(4 * m.n_faces());
-    for &[a, b, c] in &m.triangles {
-        let (ab, bc, ca) = (mid(a, b, &mut positions), mid(b, c, &mut positions), mid(c, a, &mut positions));
-        triangles.extend([[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]);
-    }
-    TriMesh::new(positions, triangles)
-}
-
-fn obj(m: &TriMesh) -> String {
-    let mut s = String::new();
-    for p in &m.positions {
-        writeln!(s, "v {:?} {:?} {:?}", p.x, p.y, p.z).unwrap();
-    }
-    for t in &m.triangles {
-        writeln!(s, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1).unwrap();
-    }
-    s
 }

@@ -222,6 +222,26 @@ impl TriMesh {
         topology::orient(self)
     }
 
+    /// Splits every face into four at its edge midpoints (the piecewise-flat surface is unchanged).
+    /// The original vertices keep their indices; each edge's midpoint is added once, in the order the
+    /// edges are first met face by face. Faces keep their orientation.
+    pub fn split_1_to_4(&self) -> TriMesh {
+        let mut positions = self.positions.clone();
+        let mut midpoint: std::collections::BTreeMap<[u32; 2], u32> = std::collections::BTreeMap::new();
+        let mut mid = |a: u32, b: u32, positions: &mut Vec<Point>| {
+            *midpoint.entry([a.min(b), a.max(b)]).or_insert_with(|| {
+                positions.push(Point::from((positions[a as usize].coords + positions[b as usize].coords) * 0.5));
+                positions.len() as u32 - 1
+            })
+        };
+        let mut triangles = Vec::with_capacity(4 * self.n_faces());
+        for &[a, b, c] in &self.triangles {
+            let (ab, bc, ca) = (mid(a, b, &mut positions), mid(b, c, &mut positions), mid(c, a, &mut positions));
+            triangles.extend([[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]);
+        }
+        TriMesh::new(positions, triangles)
+    }
+
     /// Drops vertices used by no face and renumbers the rest in their original order.
     /// Returns `old -> new` (`u32::MAX` for dropped vertices).
     pub fn compact(&mut self) -> Vec<u32> {
@@ -276,6 +296,21 @@ mod tests {
 
     fn square() -> TriMesh {
         TriMesh::from_flat(&[0., 0., 0., 1., 0., 0., 1., 1., 0., 0., 1., 0.], &[0, 1, 2, 0, 2, 3]).unwrap()
+    }
+
+    #[test]
+    fn split_1_to_4_keeps_the_surface_and_its_topology() {
+        for name in crate::surfaces::NAMES {
+            let mesh = &crate::surfaces::builtin_cached(name).unwrap().mesh;
+            let fine = mesh.split_1_to_4();
+            let (a, b) = (mesh.validate().unwrap(), fine.validate().unwrap());
+            assert_eq!(b.faces, 4 * a.faces, "{name}");
+            assert_eq!(b.vertices, a.vertices + a.edges, "{name}");
+            assert_eq!(b.euler_characteristic, a.euler_characteristic, "{name}");
+            assert_eq!(b.boundary_loops, a.boundary_loops, "{name}");
+            assert!((b.area - a.area).abs() <= 1e-12 * a.area, "{name}");
+            assert_eq!(&fine.positions[..mesh.n_vertices()], &mesh.positions[..], "{name}");
+        }
     }
 
     #[test]
