@@ -3,6 +3,7 @@
 
 use shellgrid::flatten::{flatten, FlattenMethod, FlattenMode, FlattenOptions, Flattening, Location};
 use shellgrid::mesh::{Point, TriMesh, TriangleBvh};
+use shellgrid::optimize::rng::Rng;
 use shellgrid::{surfaces, Error};
 use std::f64::consts::PI;
 
@@ -198,29 +199,17 @@ fn plan_mode_is_the_vertical_projection() {
     }
 }
 
-/// A small deterministic generator (SplitMix64) for test points.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 #[test]
 fn random_points_map_back_exactly_and_round_trip() {
     for name in surfaces::NAMES {
         let s = surfaces::builtin_cached(name).unwrap();
         let (f, _) = flatten(&s.mesh, &FlattenOptions::default()).unwrap();
         let l = s.mesh.bbox().diagonal();
-        let mut rng = Rng(7);
+        let mut rng = Rng::from_seed(7);
         for _ in 0..2000 {
             // A random point of a random face: its uv must locate back to the same 3D point.
-            let face = (rng.next() * f.mesh().n_faces() as f64) as usize;
-            let (a, b) = (rng.next(), rng.next());
+            let face = (rng.uniform() * f.mesh().n_faces() as f64) as usize;
+            let (a, b) = (rng.uniform(), rng.uniform());
             let (a, b) = if a + b > 1.0 { (1.0 - a, 1.0 - b) } else { (a, b) };
             let loc = Location { face: face as u32, bary: [1.0 - a - b, a, b] };
             let exact = f.surface_point(&loc);
@@ -399,12 +388,13 @@ fn flattening_is_send_and_sync() {
 
 #[test]
 fn random_bumpy_roofs_with_jittered_grids_flatten_injectively_and_map_back() {
-    let mut rng = Rng(2026);
+    let mut rng = Rng::from_seed(2026);
     for case in 0..12 {
         // Random bumps (height up to a third of the span) over a jittered 30 x 20 grid.
-        let bumps: Vec<[f64; 4]> =
-            (0..4).map(|_| [rng.next(), rng.next(), 0.1 + 0.3 * rng.next(), 6.0 * (rng.next() - 0.5)]).collect();
-        let jitter: Vec<[f64; 2]> = (0..31 * 21).map(|_| [rng.next() - 0.5, rng.next() - 0.5]).collect();
+        let bumps: Vec<[f64; 4]> = (0..4)
+            .map(|_| [rng.uniform(), rng.uniform(), 0.1 + 0.3 * rng.uniform(), 6.0 * (rng.uniform() - 0.5)])
+            .collect();
+        let jitter: Vec<[f64; 2]> = (0..31 * 21).map(|_| [rng.uniform() - 0.5, rng.uniform() - 0.5]).collect();
         let m = grid_mesh(30, 20, |u, v| {
             let k = (v * 20.0).round() as usize * 31 + (u * 30.0).round() as usize;
             let inner = u > 0.0 && u < 1.0 && v > 0.0 && v < 1.0;

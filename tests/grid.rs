@@ -4,6 +4,7 @@
 //! isometrically (`Surface::prepare`).
 
 use shellgrid::grid::{Grid, GridParams, NODE_CORNER, NODE_INTERIOR};
+use shellgrid::optimize::rng::Rng;
 use shellgrid::prepare::PrepareOptions;
 use shellgrid::surface::{GridReport, Surface, SurfaceOptions};
 use shellgrid::{surfaces, Error};
@@ -111,19 +112,6 @@ fn bars_hold_over_the_gene_range_on_every_roof() {
     }
 }
 
-/// SplitMix64 (Steele, Lea and Flood, 2014): a tiny seeded generator for the property test.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 #[test]
 fn property_random_genes_never_fail_or_break_an_invariant() {
     // 1,000 parameter sets per roof in release builds (`cargo test --release --test grid`), fewer
@@ -134,10 +122,10 @@ fn property_random_genes_never_fail_or_break_an_invariant() {
     for (k, name) in surfaces::NAMES.iter().enumerate() {
         let s = surface(name);
         let l0 = surfaces::builtin_cached(name).unwrap().grid_length;
-        let mut rng = SplitMix(seed + k as u64);
+        let mut rng = Rng::from_seed(seed + k as u64);
         for i in 0..n {
-            let l = l0 * (0.95 + 0.1 * rng.unit());
-            let p = params(l, 60.0 * rng.unit(), l * (2.0 * rng.unit() - 1.0), l * (2.0 * rng.unit() - 1.0));
+            let l = l0 * (0.95 + 0.1 * rng.uniform());
+            let p = params(l, 60.0 * rng.uniform(), l * (2.0 * rng.uniform() - 1.0), l * (2.0 * rng.uniform() - 1.0));
             let (g, r) = s.grid(&p).unwrap_or_else(|e| panic!("{name} case {i} {p:?}: {e}"));
             check(s, &g, &r).unwrap_or_else(|e| panic!("{name} case {i} {p:?}: {e}"));
         }
@@ -354,11 +342,11 @@ fn reflex_corner_roof_is_never_folded() {
     let mut mesh = shellgrid::TriMesh::new(positions, triangles);
     mesh.compact();
     let s = Surface::plan_projection(mesh, &SurfaceOptions::default()).unwrap();
-    let mut rng = SplitMix(0xC0FFEE);
+    let mut rng = Rng::from_seed(0xC0FFEE);
     let mut refused = 0;
     for _ in 0..60 {
-        let l = 1.5 * (0.9 + 0.2 * rng.unit());
-        let p = params(l, 60.0 * rng.unit(), l * (2.0 * rng.unit() - 1.0), l * (2.0 * rng.unit() - 1.0));
+        let l = 1.5 * (0.9 + 0.2 * rng.uniform());
+        let p = params(l, 60.0 * rng.uniform(), l * (2.0 * rng.uniform() - 1.0), l * (2.0 * rng.uniform() - 1.0));
         match s.grid(&p) {
             Ok((g, r)) => {
                 assert!(r.metrics.nodes.irregular_interior.is_empty());
