@@ -245,43 +245,16 @@ impl<'a> Subdivided<'a> {
 }
 
 /// `(L^-1, A^-1)` for a symmetric positive definite `m x m` matrix `A = L L^T` (column major in,
-/// both row major out); `None` when `A` is not positive definite.
-fn chain_factors(mut a: Vec<f64>, m: usize) -> Option<(Vec<f64>, Vec<f64>)> {
-    for j in 0..m {
-        let d = a[j * m + j] - (0..j).map(|k| a[k * m + j] * a[k * m + j]).sum::<f64>();
-        if d.is_nan() || d <= 0.0 {
-            return None;
-        }
-        let d = d.sqrt();
-        a[j * m + j] = d;
-        for i in j + 1..m {
-            let v = a[j * m + i] - (0..j).map(|k| a[k * m + i] * a[k * m + j]).sum::<f64>();
-            a[j * m + i] = v / d;
-        }
+/// both row major out, by nalgebra's Cholesky); `None` when `A` is not positive definite.
+fn chain_factors(a: Vec<f64>, m: usize) -> Option<(Vec<f64>, Vec<f64>)> {
+    let cholesky = DMatrix::from_vec(m, m, a).cholesky()?;
+    let linv = cholesky.l().solve_lower_triangular(&DMatrix::identity(m, m))?;
+    if !linv.iter().all(|v| v.is_finite()) {
+        return None;
     }
-    // L^-1 column by column (forward substitution on unit vectors), stored row major
-    let mut linv = vec![0.0; m * m];
-    let mut x = vec![0.0; m];
-    for col in 0..m {
-        x.iter_mut().enumerate().for_each(|(i, v)| *v = if i == col { 1.0 } else { 0.0 });
-        for j in 0..m {
-            x[j] /= a[j * m + j];
-            for i in j + 1..m {
-                x[i] -= a[j * m + i] * x[j];
-            }
-        }
-        for (row, &v) in x.iter().enumerate() {
-            linv[row * m + col] = v;
-        }
-    }
-    // A^-1 = L^-T L^-1
-    let mut inv = vec![0.0; m * m];
-    for r in 0..m {
-        for c in 0..m {
-            inv[r * m + c] = (0..m).map(|k| linv[k * m + r] * linv[k * m + c]).sum();
-        }
-    }
-    Some((linv, inv))
+    let inv = linv.transpose() * &linv;
+    // nalgebra stores column major: the transpose's storage is the row-major layout
+    Some((linv.transpose().as_slice().to_vec(), inv.transpose().as_slice().to_vec()))
 }
 
 /// `y = M x` for a row-major `m x m` matrix (unrolled for the two-element chains, `m = 6`).
