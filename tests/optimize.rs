@@ -7,7 +7,7 @@ use shellgrid::optimize::output::{front_json, front_table, write_run};
 use shellgrid::optimize::rng::Rng;
 use shellgrid::optimize::{
     evaluate_batch, hypervolume, optimize, pick_designs, resume, EvalStatus, Evaluation, GeneSpec, History,
-    OptimizeOptions, Problem, RunResult, StopReason, TournamentRule,
+    OptimizeOptions, Problem, RunResult, StopReason, TournamentRule, Truncation,
 };
 use shellgrid::Error;
 use std::ops::ControlFlow;
@@ -651,4 +651,60 @@ fn pareto_svg_keeps_every_point_inside_the_plot() {
         let (cx, cy) = (attr("cx"), attr("cy"));
         assert!((80.0..=696.0).contains(&cx) && (36.0..=480.0).contains(&cy), "circle at {cx}, {cy}");
     }
+}
+
+/// Schott's spacing: the standard deviation of each front member's L1 distance to its nearest neighbour
+/// (0 for a perfectly even front).
+fn spacing(front: &[Vec<f64>]) -> f64 {
+    let nearest: Vec<f64> = front
+        .iter()
+        .enumerate()
+        .map(|(i, a)| {
+            front
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(_, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>())
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect();
+    let mean = nearest.iter().sum::<f64>() / nearest.len() as f64;
+    (nearest.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (nearest.len() - 1) as f64).sqrt()
+}
+
+#[test]
+fn pruning_truncation_spreads_the_front_more_evenly_and_stays_deterministic() {
+    // Per seed the spacing also reflects how far each run has converged (seed 6 is the exception at
+    // this budget), so the claim is on the mean over six seeds: measured 0.01070 vs 0.00972.
+    let problem = Zdt::new(ZdtVariant::Zdt1, 30).unwrap();
+    let (mut one_shot_sum, mut pruned_sum) = (0.0, 0.0);
+    for seed in 1..=6 {
+        let opts = |truncation| OptimizeOptions {
+            population: 60,
+            generations: 100,
+            seed,
+            truncation,
+            reference_point: Some(vec![1.1; 2]),
+            ..Default::default()
+        };
+        let one_shot = optimize(&problem, &opts(Truncation::Crowding), go).unwrap();
+        let pruned = optimize(&problem, &opts(Truncation::PruningCrowding), go).unwrap();
+        one_shot_sum += spacing(&one_shot.front_objectives());
+        pruned_sum += spacing(&pruned.front_objectives());
+        assert_ne!(one_shot.front, pruned.front, "seed {seed}: the truncation option must take effect");
+        if seed == 1 {
+            let two_threads = rayon::ThreadPoolBuilder::new()
+                .num_threads(2)
+                .build()
+                .unwrap()
+                .install(|| optimize(&problem, &opts(Truncation::PruningCrowding), go).unwrap());
+            assert_same_run(&pruned, &two_threads);
+        }
+    }
+    assert!(
+        pruned_sum < 0.95 * one_shot_sum,
+        "mean spacing one-shot {}, pruned {}",
+        one_shot_sum / 6.0,
+        pruned_sum / 6.0
+    );
 }

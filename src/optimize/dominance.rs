@@ -138,6 +138,78 @@ pub fn crowding_distance<O: AsRef<[f64]>>(objectives: &[O], front: &[usize]) -> 
     distance
 }
 
+/// Thins `front` to `keep` members by removing, one at a time, the member with the smallest crowding
+/// distance and recomputing the distances of its neighbours after each removal ("pruning" crowding,
+/// Kukkonen & Deb, "Improved pruning of non-dominated solutions based on crowding distance for
+/// bi-objective optimization problems", CEC 2006; pymoo's `crowding_func="pcd"`). One-shot truncation
+/// by [`crowding_distance`] can drop both members of a close pair and leave a gap; pruning removes one
+/// and keeps the other, so the kept set is spread more evenly. Normalisation uses the full front's
+/// ranges; ties go to the member later in `front` (removed first). Returns the kept positions in
+/// `front` (ascending) with their crowding distances among the kept members. Cost
+/// O(n (m log n + n - keep)) for n members and m objectives.
+pub fn prune_by_crowding<O: AsRef<[f64]>>(objectives: &[O], front: &[usize], keep: usize) -> Vec<(usize, f64)> {
+    const NONE: usize = usize::MAX;
+    let n = front.len();
+    if keep >= n {
+        return crowding_distance(objectives, front).into_iter().enumerate().collect();
+    }
+    let m = if n == 0 { 0 } else { objectives[front[0]].as_ref().len() };
+    let value = |p: usize, k: usize| objectives[front[p]].as_ref()[k];
+    // Per objective with a positive finite range: the members as a doubly linked list in sorted order.
+    let mut lists: Vec<(usize, f64, Vec<usize>, Vec<usize>)> = Vec::with_capacity(m);
+    let mut order: Vec<usize> = (0..n).collect();
+    for k in 0..m {
+        order.sort_by(|&a, &b| value(a, k).total_cmp(&value(b, k)).then(a.cmp(&b)));
+        let range = value(order[n - 1], k) - value(order[0], k);
+        if range <= 0.0 || !range.is_finite() {
+            continue;
+        }
+        let (mut prev, mut next) = (vec![NONE; n], vec![NONE; n]);
+        for w in order.windows(2) {
+            next[w[0]] = w[1];
+            prev[w[1]] = w[0];
+        }
+        lists.push((k, range, prev, next));
+    }
+    let distance_of = |p: usize, lists: &[(usize, f64, Vec<usize>, Vec<usize>)]| -> f64 {
+        let mut d = 0.0;
+        for (k, range, prev, next) in lists {
+            if prev[p] == NONE || next[p] == NONE {
+                return f64::INFINITY;
+            }
+            d += (value(next[p], *k) - value(prev[p], *k)) / range;
+        }
+        d
+    };
+    let mut distance: Vec<f64> = (0..n).map(|p| distance_of(p, &lists)).collect();
+    let mut alive = vec![true; n];
+    for _ in keep..n {
+        let mut worst = NONE;
+        for p in (0..n).rev() {
+            if alive[p] && (worst == NONE || distance[p] < distance[worst]) {
+                worst = p;
+            }
+        }
+        alive[worst] = false;
+        let mut touched = Vec::with_capacity(2 * lists.len());
+        for (_, _, prev, next) in &mut lists {
+            let (a, b) = (prev[worst], next[worst]);
+            if a != NONE {
+                next[a] = b;
+                touched.push(a);
+            }
+            if b != NONE {
+                prev[b] = a;
+                touched.push(b);
+            }
+        }
+        for q in touched {
+            distance[q] = distance_of(q, &lists);
+        }
+    }
+    (0..n).filter(|&p| alive[p]).map(|p| (p, distance[p])).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -222,5 +294,49 @@ mod tests {
         let flat = vec![vec![0.0, 1.0], vec![1.0, 1.0], vec![3.0, 1.0]];
         let d = crowding_distance(&flat, &[0, 1, 2]);
         assert!((d[1] - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn pruning_keeps_one_of_a_close_pair_where_one_shot_truncation_drops_both() {
+        // A front on the line f2 = 1 - f1; 0.40 and 0.41 are the two most crowded members.
+        let xs = [0.0, 0.19, 0.4, 0.41, 0.6, 0.8, 1.0];
+        let pts: Vec<Vec<f64>> = xs.iter().map(|&x| vec![x, 1.0 - x]).collect();
+        let front: Vec<usize> = (0..xs.len()).collect();
+        let d = crowding_distance(&pts, &front);
+        let mut one_shot: Vec<usize> = front.clone();
+        one_shot.sort_by(|&a, &b| d[b].total_cmp(&d[a]).then(a.cmp(&b)));
+        one_shot.truncate(5);
+        assert!(!one_shot.contains(&2) && !one_shot.contains(&3));
+        let kept: Vec<usize> = prune_by_crowding(&pts, &front, 5).into_iter().map(|(p, _)| p).collect();
+        assert_eq!(kept.len(), 5);
+        assert!(kept.contains(&2) != kept.contains(&3), "kept {kept:?}");
+        assert!(kept.contains(&0) && kept.contains(&6), "extremes kept: {kept:?}");
+        // Nothing to remove: the plain crowding distances.
+        let all = prune_by_crowding(&pts, &front, 7);
+        assert_eq!(all.iter().map(|&(p, _)| p).collect::<Vec<_>>(), front);
+        assert!(all.iter().zip(&d).all(|(&(_, a), &b)| a == b));
+    }
+
+    #[test]
+    fn pruning_equals_recomputing_every_distance_after_each_removal() {
+        let mut rng = crate::optimize::rng::Rng::from_seed(11);
+        for (m, n, keep) in [(2, 30, 12), (3, 40, 17), (2, 9, 4)] {
+            let pts: Vec<Vec<f64>> = (0..n).map(|_| (0..m).map(|_| rng.uniform()).collect()).collect();
+            let front: Vec<usize> = (0..n).collect();
+            // Reference: full recomputation after each removal, ties to the later member. The extremes
+            // are never removed here (keep >= 2m), so the ranges stay those of the full front.
+            let mut alive = front.clone();
+            while alive.len() > keep {
+                let d = crowding_distance(&pts, &alive);
+                let worst = (0..alive.len()).rev().min_by(|&a, &b| d[a].total_cmp(&d[b])).unwrap();
+                alive.remove(worst);
+            }
+            let d = crowding_distance(&pts, &alive);
+            let pruned = prune_by_crowding(&pts, &front, keep);
+            assert_eq!(pruned.iter().map(|&(p, _)| p).collect::<Vec<_>>(), alive);
+            for (&(_, a), &b) in pruned.iter().zip(&d) {
+                assert!(a == b || (a - b).abs() < 1e-12, "{a} vs {b}");
+            }
+        }
     }
 }

@@ -1,11 +1,12 @@
 //! One NSGA-II generation's parts: the initial sampling, mating with duplicate elimination (after
 //! quantisation) and environmental selection (constrained rank, then crowding distance).
 
-use crate::optimize::dominance::{crowding_distance, non_dominated_sort};
+use crate::optimize::dominance::{crowding_distance, non_dominated_sort, prune_by_crowding};
 use crate::optimize::history::History;
 use crate::optimize::operators::{polynomial_mutation, sbx, select_parents, Contestant, TournamentRule, Variation};
 use crate::optimize::problem::{quantise_genes, GeneSpec};
 use crate::optimize::rng::Rng;
+use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 use std::hash::{BuildHasherDefault, Hasher};
 
@@ -131,19 +132,44 @@ pub(crate) fn make_offspring(
     out
 }
 
-/// Environmental selection: the best `n` of `pool` (history indices) by constrained rank, then crowding.
-pub(crate) fn survive(history: &History, pool: &[usize], n: usize) -> Vec<Member> {
+/// How environmental selection thins the front that does not fit whole into the next population.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Truncation {
+    /// Keep the members with the largest crowding distances computed once (Deb et al. 2002; pymoo's
+    /// NSGA2 default, `crowding_func="cd"`).
+    #[default]
+    Crowding,
+    /// Remove the most crowded member one at a time, updating its neighbours' crowding distances
+    /// after each removal ([`prune_by_crowding`]; pymoo's `RankAndCrowding(crowding_func="pcd")`).
+    /// Measured over 40 seeds at 100 x 100 (`BENCHMARKS.md`): mean hypervolume +0.9 % on ZDT2 (with a
+    /// third of the seed spread: fewer runs collapse onto one end of the front) and +0.5 % on DTLZ2,
+    /// but -0.1 % on ZDT1 and -0.2 % on ZDT3 (200 seeds), where it slows convergence slightly.
+    PruningCrowding,
+}
+
+/// Environmental selection: the best `n` of `pool` (history indices) by constrained rank, then by
+/// crowding as `truncation` says. Infeasible fronts (one violation each, sorted by it) are cut in order.
+pub(crate) fn survive(history: &History, pool: &[usize], n: usize, truncation: Truncation) -> Vec<Member> {
     let objectives: Vec<&[f64]> = pool.iter().map(|&r| history.records[r].evaluation.objectives.as_slice()).collect();
     let violations: Vec<f64> = pool.iter().map(|&r| history.records[r].evaluation.violation()).collect();
     let mut survivors = Vec::with_capacity(n);
     for (rank, front) in non_dominated_sort(&objectives, &violations).into_iter().enumerate() {
-        let crowding =
-            if violations[front[0]] == 0.0 { crowding_distance(&objectives, &front) } else { vec![0.0; front.len()] };
-        let mut members: Vec<(usize, f64)> = front.into_iter().zip(crowding).collect();
-        if survivors.len() + members.len() > n {
-            members.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
-            members.truncate(n - survivors.len());
-        }
+        let room = n - survivors.len();
+        let feasible = violations[front[0]] == 0.0;
+        let members: Vec<(usize, f64)> = if !feasible {
+            front.into_iter().take(room).map(|i| (i, 0.0)).collect()
+        } else if front.len() > room && truncation == Truncation::PruningCrowding {
+            prune_by_crowding(&objectives, &front, room).into_iter().map(|(p, d)| (front[p], d)).collect()
+        } else {
+            let mut members: Vec<(usize, f64)> =
+                front.iter().copied().zip(crowding_distance(&objectives, &front)).collect();
+            if members.len() > room {
+                members.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+                members.truncate(room);
+            }
+            members
+        };
         survivors.extend(members.into_iter().map(|(i, crowding)| Member {
             record: pool[i],
             violation: violations[i],

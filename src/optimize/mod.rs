@@ -27,6 +27,7 @@ mod report;
 pub mod rng;
 pub mod svg;
 
+pub use generation::Truncation;
 pub use history::{History, Record};
 pub use hypervolume::hypervolume;
 pub use nsga2::{optimize, resume};

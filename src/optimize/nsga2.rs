@@ -5,8 +5,9 @@
 //! children, children are quantised to the gene steps, children equal to a population member or to an
 //! earlier child are discarded and mating repeats (at most 100 rounds, pymoo's `n_max_iterations`) until the
 //! offspring count is reached; the children are evaluated in one parallel batch; the next population is the
-//! best `population` of parents + children by constrained non-domination rank, then crowding distance
-//! (ties by position, so survival is deterministic).
+//! best `population` of parents + children by constrained non-domination rank; the front that does not
+//! fit whole is thinned by crowding distance, computed once or (option [`crate::optimize::Truncation`])
+//! recomputed after each removal; ties by position, so survival is deterministic.
 //!
 //! Determinism and resume: generation `g` draws all its random numbers from its own stream
 //! [`Rng::for_generation`]`(seed, g)`. Survival uses no randomness. So the whole run is a pure function of
@@ -156,7 +157,7 @@ where
             history.records.push(Record { generation: g, genes: x.clone(), evaluation });
         }
         let pool: Vec<usize> = population.iter().map(|m| m.record).chain(first..history.records.len()).collect();
-        population = survive(&history, &pool, opts.population);
+        population = survive(&history, &pool, opts.population, opts.truncation);
 
         let front: Vec<&[f64]> = population
             .iter()

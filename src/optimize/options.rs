@@ -1,6 +1,7 @@
 //! The settings of an NSGA-II run ([`OptimizeOptions`]) and their validation.
 
 use crate::error::{Error, Result};
+use crate::optimize::generation::Truncation;
 use crate::optimize::operators::{TournamentRule, Variation};
 use serde::{Deserialize, Serialize};
 
@@ -38,6 +39,8 @@ pub struct OptimizeOptions {
     pub eta_m: f64,
     /// How tournaments between feasible designs are decided.
     pub tournament: TournamentRule,
+    /// How the last front that does not fit whole is thinned (default: one-shot crowding distance, as pymoo).
+    pub truncation: Truncation,
     /// Hypervolume reference point (one value per objective). `None` = derived once from the first
     /// generation that has a feasible design: per objective `max + 0.1 * max(max - min, |max|)` over its
     /// feasible members (1 where that is 0).
@@ -59,6 +62,7 @@ impl Default for OptimizeOptions {
             mutation_probability: None,
             eta_m: 20.0,
             tournament: TournamentRule::default(),
+            truncation: Truncation::default(),
             reference_point: None,
         }
     }
