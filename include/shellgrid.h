@@ -676,6 +676,15 @@ typedef struct SgRemeshParams {
    * Number of entries in `fixed_vertices`.
    */
   size_t n_fixed_vertices;
+  /**
+   * 1 (default): start from the lattice seed where the mesh can be flattened; 0: plain
+   * Botsch-Kobbelt iterations from the input.
+   */
+  uint32_t lattice_seed;
+  /**
+   * Padding, 0.
+   */
+  uint32_t reserved;
 } SgRemeshParams;
 
 /**
@@ -755,6 +764,14 @@ typedef struct SgRemeshReport {
    * Wall-clock seconds.
    */
   double seconds;
+  /**
+   * 1 when the lattice seed was applied (`RemeshReport::lattice_seed` says why not otherwise).
+   */
+  uint32_t lattice_seed_applied;
+  /**
+   * Padding, 0.
+   */
+  uint32_t reserved;
 } SgRemeshReport;
 
 /**

@@ -152,12 +152,13 @@ fn adversarial_inputs_give_valid_isotropic_meshes() {
     for (what, mesh, l) in cases {
         let (out, r) = run(&mesh, l);
         println!(
-            "{what}: faces {} cov {:.4} min angle {:.2} surface {:.4} L boundary {:.4} L",
+            "{what}: faces {} cov {:.4} min angle {:.2} surface {:.4} L boundary {:.4} L, seed {}",
             r.faces,
             r.quality.edge_length_cov,
             r.quality.angle_min_deg,
             r.surface_distance_max / l,
-            r.boundary_deviation_max / l
+            r.boundary_deviation_max / l,
+            r.lattice_seed
         );
         check_invariants(&mesh, &out, &r, l, what);
         assert!(r.quality.angle_min_deg >= 25.0, "{what}: min angle {}", r.quality.angle_min_deg);

@@ -24,6 +24,11 @@ pub struct SgRemeshParams {
     pub fixed_vertices: *const u32,
     /// Number of entries in `fixed_vertices`.
     pub n_fixed_vertices: usize,
+    /// 1 (default): start from the lattice seed where the mesh can be flattened; 0: plain
+    /// Botsch-Kobbelt iterations from the input.
+    pub lattice_seed: u32,
+    /// Padding, 0.
+    pub reserved: u32,
 }
 
 /// Default parameters (`target_length` = 0: set it before calling `sg_remesh`).
@@ -38,6 +43,8 @@ pub extern "C" fn sg_remesh_params_default() -> SgRemeshParams {
         max_faces: d.max_faces,
         fixed_vertices: std::ptr::null(),
         n_fixed_vertices: 0,
+        lattice_seed: u32::from(d.lattice_seed),
+        reserved: 0,
     }
 }
 
@@ -82,6 +89,10 @@ pub struct SgRemeshReport {
     pub n_corners: u32,
     /// Wall-clock seconds.
     pub seconds: f64,
+    /// 1 when the lattice seed was applied (`RemeshReport::lattice_seed` says why not otherwise).
+    pub lattice_seed_applied: u32,
+    /// Padding, 0.
+    pub reserved: u32,
 }
 
 /// An `SgRemeshReport` with `struct_size` set and everything else zero.
@@ -122,6 +133,7 @@ pub unsafe extern "C" fn sg_remesh(
             feature_angle_deg: p.feature_angle_deg,
             max_faces: p.max_faces,
             fixed_vertices: slice(p.fixed_vertices, p.n_fixed_vertices, "params.fixed_vertices")?.to_vec(),
+            lattice_seed: p.lattice_seed != 0,
             ..RemeshOptions::new(p.target_length)
         };
         let (m, r) = remesh(&mesh, &opts)?;
@@ -146,6 +158,8 @@ pub unsafe extern "C" fn sg_remesh(
                 n_boundary_loops: r.boundary_loops as u32,
                 n_corners: r.corners.len() as u32,
                 seconds: r.seconds,
+                lattice_seed_applied: u32::from(r.lattice_seed_applied()),
+                reserved: 0,
             };
         }
         *out_mesh = SgMesh::into_raw(&m);

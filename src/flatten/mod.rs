@@ -150,49 +150,25 @@ pub fn flatten(mesh: &TriMesh, opts: &FlattenOptions) -> Result<(Flattening, Fla
     let topo = mesh.topology()?;
     let loops = &topo.boundary_loops;
     let plan: Vec<[f64; 2]> = mesh.positions.iter().map(|p| [p.x, p.y]).collect();
-    let plan_flipped = flipped_faces(&plan, &mesh.triangles);
-    let plan_injective = plan_flipped.is_empty() && boundary_overlaps(&plan, loops) == 0;
     let elements = frames::elements(mesh);
-    let mut iterations = 0;
-    let mut fallback_used = false;
-    let mut rotation = (1.0, 0.0);
-    let (uv, method, start) = match opts.mode {
+    let stop = StopRule { max_iterations: opts.max_iterations, relative_tolerance: opts.relative_tolerance };
+    let (uv, method, start, iterations, fallback_used, rotation) = match opts.mode {
         FlattenMode::Plan => {
-            if !plan_injective {
+            let plan_flipped = flipped_faces(&plan, &mesh.triangles);
+            if !plan_flipped.is_empty() || boundary_overlaps(&plan, loops) > 0 {
                 let face = plan_flipped.first().map(|&f| f as usize);
                 return Err(Error::NotHeightField { face });
             }
-            (plan.clone(), FlattenMethod::PlanProjection, FlattenStart::PlanProjection)
+            (plan.clone(), FlattenMethod::PlanProjection, FlattenStart::PlanProjection, 0, false, (1.0, 0.0))
         }
         FlattenMode::Isometric => {
-            let (start_uv, start) = if plan_injective {
-                (plan.clone(), FlattenStart::PlanProjection)
-            } else {
-                let outer = flattening::outer_loop_3d(mesh, loops);
-                let uv = tutte::tutte_embedding(mesh, &topo.edges, loops, outer)?;
-                if !flipped_faces(&uv, &mesh.triangles).is_empty() || boundary_overlaps(&uv, loops) > 0 {
-                    return Err(Error::FlattenFailed {
-                        reason: "the Tutte embedding is numerically degenerate (faces far too small or thin); remesh the surface first".into(),
-                    });
-                }
-                (uv, FlattenStart::Tutte)
-            };
-            let stop = StopRule { max_iterations: opts.max_iterations, relative_tolerance: opts.relative_tolerance };
-            let mut arap = Arap::new(mesh.n_vertices(), &mesh.triangles, &elements)?;
-            let mut uv = start_uv.clone();
-            iterations = arap.solve(&mut uv, stop);
-            let mut method = FlattenMethod::Arap;
-            if !flipped_faces(&uv, &mesh.triangles).is_empty() || boundary_overlaps(&uv, loops) > 0 {
-                fallback_used = true;
-                method = FlattenMethod::BoundedArap;
-                uv = start_uv;
-                iterations = arap.solve_bounded(&mut uv, stop, loops);
-            }
+            let arap = arap_uv(mesh, &topo, &elements, stop)?;
+            let mut uv = arap.uv;
             let weights = vertex_areas(mesh);
             let (r, t) = align::rigid_fit(&uv, &plan, &weights);
             align::apply(&mut uv, r, t);
-            rotation = r;
-            (uv, method, start)
+            let method = if arap.fallback_used { FlattenMethod::BoundedArap } else { FlattenMethod::Arap };
+            (uv, method, arap.start, arap.iterations, arap.fallback_used, r)
         }
     };
     let flipped = flipped_faces(&uv, &mesh.triangles);
@@ -238,6 +214,79 @@ pub fn flatten(mesh: &TriMesh, opts: &FlattenOptions) -> Result<(Flattening, Fla
         warnings,
     };
     Ok((Flattening::assemble(mesh.clone(), uv, &topo), report))
+}
+
+/// An ARAP flattening before alignment and reporting.
+pub(crate) struct ArapUv {
+    /// Flat position of every vertex (not yet aligned with the plan).
+    pub uv: Vec<[f64; 2]>,
+    /// Where the iterations started.
+    pub start: FlattenStart,
+    /// Global steps run.
+    pub iterations: usize,
+    /// True when plain ARAP folded and the bounded variant ran.
+    pub fallback_used: bool,
+}
+
+/// The isometric flattening of a valid mesh with topology `topo`: ARAP (Liu et al. 2008) from the
+/// plan projection when that is injective, else from a Tutte embedding, and the bounded variant
+/// when plain ARAP folds. The result is not aligned with the plan and carries no report: the part
+/// [`flatten`] shares with the remesher's lattice seed.
+///
+/// # Errors
+/// [`Error::FlattenFailed`] for a degenerate Tutte embedding, the ARAP assembly's errors.
+pub(crate) fn arap_uv(
+    mesh: &TriMesh,
+    topo: &crate::mesh::Topology,
+    elements: &[frames::Element],
+    stop: StopRule,
+) -> Result<ArapUv> {
+    let loops = &topo.boundary_loops;
+    let plan: Vec<[f64; 2]> = mesh.positions.iter().map(|p| [p.x, p.y]).collect();
+    let plan_injective = flipped_faces(&plan, &mesh.triangles).is_empty() && boundary_overlaps(&plan, loops) == 0;
+    let (start_uv, start) = if plan_injective {
+        (plan, FlattenStart::PlanProjection)
+    } else {
+        let outer = flattening::outer_loop_3d(mesh, loops);
+        let uv = tutte::tutte_embedding(mesh, &topo.edges, loops, outer)?;
+        if !flipped_faces(&uv, &mesh.triangles).is_empty() || boundary_overlaps(&uv, loops) > 0 {
+            return Err(Error::FlattenFailed {
+                reason: "the Tutte embedding is numerically degenerate (faces far too small or thin); remesh the surface first".into(),
+            });
+        }
+        (uv, FlattenStart::Tutte)
+    };
+    let mut arap = Arap::new(mesh.n_vertices(), &mesh.triangles, elements)?;
+    let mut uv = start_uv.clone();
+    let mut iterations = arap.solve(&mut uv, stop);
+    let mut fallback_used = false;
+    if !flipped_faces(&uv, &mesh.triangles).is_empty() || boundary_overlaps(&uv, loops) > 0 {
+        fallback_used = true;
+        uv = start_uv;
+        iterations = arap.solve_bounded(&mut uv, stop, loops);
+    }
+    Ok(ArapUv { uv, start, iterations, fallback_used })
+}
+
+/// The flat positions of `mesh` (valid, topology `topo`, normals up) for the remesher's lattice seed:
+/// [`arap_uv`] with a loose stop rule (at most 10 global steps, 1e-3 relative decrease; the seed is
+/// repaired by the remaining remeshing iterations), checked free of folds and boundary overlaps.
+///
+/// # Errors
+/// [`Error::FlattenNormalsDown`], [`Error::FlattenFolded`] and those of [`arap_uv`].
+pub(crate) fn seed_uv(mesh: &TriMesh, topo: &crate::mesh::Topology) -> Result<Vec<[f64; 2]>> {
+    let normal_z: f64 = (0..mesh.n_faces()).map(|f| mesh.face_cross(f).z).sum::<f64>() * 0.5;
+    if normal_z <= 0.0 {
+        return Err(Error::FlattenNormalsDown { projected_area: normal_z });
+    }
+    let elements = frames::elements(mesh);
+    let uv = arap_uv(mesh, topo, &elements, StopRule { max_iterations: 4, relative_tolerance: 1e-3 })?.uv;
+    let flipped = flipped_faces(&uv, &mesh.triangles);
+    let overlaps = boundary_overlaps(&uv, &topo.boundary_loops);
+    if !flipped.is_empty() || overlaps > 0 {
+        return Err(Error::FlattenFolded { flipped: flipped.len(), overlaps, first_face: flipped.first().copied() });
+    }
+    Ok(uv)
 }
 
 /// A third of the incident face areas per vertex (Procrustes weights).

@@ -3,7 +3,7 @@
 //! projection onto a loop, arc-length parametrisation, area centroid).
 
 use crate::error::{Error, Result};
-use crate::mesh::{BoundaryCurves, Point, SegmentBvh, TriMesh};
+use crate::mesh::{BoundaryCurves, Point, SegmentBvh, Topology, TriMesh};
 use crate::smooth::{FaceWalker, SurfacePoint};
 
 /// A planar point or vector (model units).
@@ -60,6 +60,30 @@ impl PlanarDomain {
         triangles: Vec<[u32; 3]>,
         loops: Vec<Vec<u32>>,
         corners: Vec<Vec<bool>>,
+    ) -> Result<Self> {
+        Self::build(points, triangles, loops, corners, None)
+    }
+
+    /// [`PlanarDomain::new`] for triangles whose topology is known already (`topo`, built from the
+    /// same triangles; its boundary loops are the domain's loops), saving a second topology build.
+    ///
+    /// # Errors
+    /// As [`PlanarDomain::new`].
+    pub(crate) fn with_topology(
+        points: Vec<Uv>,
+        triangles: Vec<[u32; 3]>,
+        topo: &Topology,
+        corners: Vec<Vec<bool>>,
+    ) -> Result<Self> {
+        Self::build(points, triangles, topo.boundary_loops.clone(), corners, Some(topo))
+    }
+
+    fn build(
+        points: Vec<Uv>,
+        triangles: Vec<[u32; 3]>,
+        loops: Vec<Vec<u32>>,
+        corners: Vec<Vec<bool>>,
+        topo: Option<&Topology>,
     ) -> Result<Self> {
         if triangles.is_empty() || loops.is_empty() {
             return Err(Error::EmptyMesh { vertices: points.len(), faces: triangles.len() });
@@ -122,7 +146,10 @@ impl PlanarDomain {
         segment_first.push(segs.len());
         let segments = SegmentBvh::new(seg_points, segs);
         let flat = TriMesh::new(points.iter().map(|p| Point::new(p[0], p[1], 0.0)).collect(), triangles.clone());
-        let faces = FaceWalker::new(&flat, &flat.topology()?);
+        let faces = match topo {
+            Some(t) => FaceWalker::new(&flat, t),
+            None => FaceWalker::new(&flat, &flat.topology()?),
+        };
         let (mut area, mut cx, mut cy) = (0.0, 0.0, 0.0);
         for t in &triangles {
             let [a, b, c] = t.map(|v| points[v as usize]);

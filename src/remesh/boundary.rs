@@ -19,7 +19,7 @@ impl Remesher {
                 let run = self.walk_run(start);
                 let arc: f64 = run.iter().map(|&h| self.boundary_arc(h)).sum();
                 let min = if whole_loop { 3 } else { 1 };
-                let target = ((arc / self.target).round() as usize).max(min);
+                let target = ((arc / self.spacing).round() as usize).max(min);
                 if run.len() < target {
                     let &h = run.iter().max_by(|&&a, &&b| self.len(a).total_cmp(&self.len(b)).then(b.cmp(&a))).unwrap();
                     let (a, b) = (self.mesh.from(h), self.mesh.to(h));

@@ -31,6 +31,8 @@ pub(crate) struct HalfEdgeMesh {
     /// One half-edge per face.
     f_h: Vec<u32>,
     f_deleted: Vec<bool>,
+    /// True when an element was deleted since the last [`HalfEdgeMesh::garbage_collect`].
+    has_garbage: bool,
 }
 
 impl HalfEdgeMesh {
@@ -39,6 +41,7 @@ impl HalfEdgeMesh {
         let nv = mesh.n_vertices();
         let nf = mesh.n_faces();
         let mut m = HalfEdgeMesh {
+            has_garbage: false,
             pos: mesh.positions.clone(),
             v_out: vec![INVALID; nv],
             v_deleted: vec![false; nv],
@@ -117,6 +120,10 @@ impl HalfEdgeMesh {
     /// Drops deleted vertices, edges and faces, keeping the order of the live ones; returns
     /// `old vertex -> new` (`INVALID` for deleted vertices). Keeps the arrays dense between passes.
     pub fn garbage_collect(&mut self) -> Vec<u32> {
+        if !self.has_garbage {
+            return (0..self.pos.len() as u32).collect();
+        }
+        self.has_garbage = false;
         fn live_map(deleted: &[bool]) -> Vec<u32> {
             let mut next = 0u32;
             deleted
@@ -179,6 +186,11 @@ impl HalfEdgeMesh {
     fn set_next(&mut self, h: u32, n: u32) {
         self.h_next[h as usize] = n;
         self.h_prev[n as usize] = h;
+    }
+
+    /// Number of face slots (live and deleted).
+    pub fn n_face_slots(&self) -> usize {
+        self.f_h.len()
     }
 
     /// Number of vertex slots (live and deleted).
@@ -446,6 +458,7 @@ impl HalfEdgeMesh {
         self.adjust_outgoing(vh);
         self.v_out[vo as usize] = INVALID;
         self.v_deleted[vo as usize] = true;
+        self.has_garbage = true;
         self.e_deleted[(h >> 1) as usize] = true;
     }
 

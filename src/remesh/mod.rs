@@ -32,12 +32,14 @@
 
 mod boundary;
 mod collapse;
+mod fidelity;
 mod flip;
 mod halfedge;
 mod project;
 pub mod quality;
 mod relax;
 mod report;
+mod seed;
 mod split;
 
 pub use quality::{mesh_quality, MeshQuality};
@@ -67,6 +69,10 @@ pub struct RemeshOptions {
     /// Tangential relaxation sweeps per iteration, each followed by projection (default 1, as in
     /// CGAL; more sweeps measured no better on the built-in roofs).
     pub relaxation_steps: u32,
+    /// Replace the working mesh by an equilateral lattice over its flattening before the first or
+    /// second iteration (default true; see the module documentation). Meshes that cannot be
+    /// flattened (closed, several components, normals down) are remeshed without it.
+    pub lattice_seed: bool,
 }
 
 impl RemeshOptions {
@@ -84,6 +90,7 @@ impl RemeshOptions {
             fixed_vertices: Vec::new(),
             max_faces: Self::DEFAULT_MAX_FACES,
             relaxation_steps: 1,
+            lattice_seed: true,
         }
     }
 }
@@ -102,12 +109,24 @@ impl RemeshOptions {
 /// - [`Error::TooLarge`] when the estimated output (area / (sqrt(3)/4 L^2) faces) exceeds `max_faces`.
 pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshReport)> {
     let start = Instant::now();
-    let info = mesh.validate()?;
+    let (info, topo) = mesh.validate_with_topology()?;
     check_options(mesh, opts, info.bbox.diagonal(), info.area)?;
-    let topo = mesh.topology()?;
     let curves = BoundaryCurves::new(mesh, &topo, opts.feature_angle_deg);
-    let mut r = Remesher::new(mesh, &topo, &curves, opts);
-    for _ in 0..opts.iterations {
+    let mut r = Remesher::new(mesh, &topo, &curves, opts, info.euler_characteristic);
+    // The lattice seed is laid over the coarser of M1 and the first iteration's mesh (the
+    // flattening's cost grows with the mesh it flattens).
+    let seed_spacing = seed::SEED_SPACING * opts.target_length;
+    let seed_faces = info.area / (3f64.sqrt() / 4.0 * seed_spacing * seed_spacing);
+    let seed_before = if mesh.n_faces() as f64 <= seed_faces { 0 } else { 1 };
+    let mut lattice_seed = String::from("off");
+    for i in 0..opts.iterations {
+        if opts.lattice_seed && i == seed_before {
+            let input = (i == 0).then_some((mesh, &topo));
+            lattice_seed = match r.seed_from_lattice(input) {
+                Ok(()) => report::LATTICE_SEED_APPLIED.into(),
+                Err(reason) => format!("not applied: {reason}"),
+            };
+        }
         r.iterate(opts.relaxation_steps);
     }
     r.improve_angles();
@@ -118,6 +137,7 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
     r.improve_angles();
     r.equalize_lengths(LENGTH_SWEEPS);
     r.improve_angles();
+    let sample_deviation = r.reduce_deviation();
     let (out, map) = r.mesh.to_trimesh();
     let mut tracked: Vec<u32> = r.tracked.iter().map(|&v| map[v as usize]).collect();
     let fixed = tracked.split_off(curves.corners.len());
@@ -128,7 +148,19 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
             hints[new as usize] = r.face_hint[old];
         }
     }
-    let report = report::build(mesh, &curves, &r.reference, &out, &hints, opts, corners, fixed, start)?;
+    let report = report::build(
+        mesh,
+        &curves,
+        &r.reference,
+        &out,
+        &hints,
+        sample_deviation,
+        opts,
+        corners,
+        fixed,
+        lattice_seed,
+        start,
+    )?;
     Ok((out, report))
 }
 
@@ -237,6 +269,10 @@ const LENGTH_SWEEPS: u32 = 4;
 /// outweighs the work, so small meshes run on one thread.
 const PARALLEL_CHUNK: usize = 4096;
 
+/// Smallest number of closest-point queries a parallel task handles (each costs about half a
+/// microsecond, so a few hundred outweigh rayon's task overhead).
+const PROJECTION_CHUNK: usize = 256;
+
 /// Turning angle (degrees) above which a boundary vertex of M1 is kept as a node (see [`kinks`]).
 const KINK_DEG: f64 = 2.0;
 /// Minimum arc-length spacing between kept boundary nodes, in units of the target length.
@@ -262,6 +298,11 @@ pub(crate) struct Remesher {
     low: f64,
     /// Target edge length L.
     target: f64,
+    /// Euler characteristic of M1 (the seed must keep it).
+    euler_characteristic: i64,
+    /// Boundary spacing: each boundary run between locked vertices gets `round(arc / spacing)`
+    /// edges (L, then the lattice seed's spacing once seeded).
+    spacing: f64,
     /// Set for the relaxation sweeps after the last flips (enables the angle guard of `relax.rs`).
     final_phase: bool,
     /// Set during [`Remesher::equalize_lengths`]: the spring rest length (model units).
@@ -269,7 +310,13 @@ pub(crate) struct Remesher {
 }
 
 impl Remesher {
-    fn new(mesh: &TriMesh, topo: &Topology, curves: &BoundaryCurves, opts: &RemeshOptions) -> Self {
+    fn new(
+        mesh: &TriMesh,
+        topo: &Topology,
+        curves: &BoundaryCurves,
+        opts: &RemeshOptions,
+        euler_characteristic: i64,
+    ) -> Self {
         let n = mesh.n_vertices();
         let loops = &topo.boundary_loops;
         let reference = Reference::new(mesh, topo);
@@ -301,6 +348,8 @@ impl Remesher {
             high: 4.0 / 3.0 * l,
             low: 4.0 / 5.0 * l,
             target: l,
+            euler_characteristic,
+            spacing: l,
             final_phase: false,
             spring_rest: None,
         }

@@ -112,6 +112,11 @@ impl Reference {
         Reference { bvh: TriangleBvh::new(mesh), star_start, star, loops }
     }
 
+    /// Cross product of face `f`'s edges (twice its area along its normal).
+    pub fn face_cross(&self, f: u32) -> crate::mesh::Vector {
+        self.bvh.mesh().face_cross(f as usize)
+    }
+
     /// A face of M1 at vertex `v` (a starting hint for [`Reference::project_near`]).
     pub fn face_at(&self, v: u32) -> u32 {
         self.star[self.star_start[v as usize] as usize]

@@ -19,7 +19,7 @@ use rayon::prelude::*;
 /// In the final sweeps (after the last flips) a vertex does not move when the move would make the
 /// smallest angle around it smaller than both its current value and this (radians, about 28.6 deg):
 /// without flips left to repair it, relaxation could otherwise open a sliver.
-const ANGLE_GUARD: f64 = 0.5;
+pub(super) const ANGLE_GUARD: f64 = 0.5;
 
 impl Remesher {
     /// One relaxation sweep followed by projection.
@@ -44,11 +44,13 @@ impl Remesher {
                     Some((p, s, self.face_hint[v as usize]))
                 } else {
                     let (p, f) = self.interior_update(v, &normal[v as usize]);
-                    if self.final_phase
-                        && self.local_max_cosine(v, &p)
-                            > self.local_max_cosine(v, &m.pos[v as usize]).max(ANGLE_GUARD.cos())
-                    {
-                        return None;
+                    if self.final_phase {
+                        // Refused only when the move opens an angle below both the guard and the
+                        // current smallest angle (the second is computed only when needed).
+                        let after = self.local_max_cosine(v, &p);
+                        if after > ANGLE_GUARD.cos() && after > self.local_max_cosine(v, &m.pos[v as usize]) {
+                            return None;
+                        }
                     }
                     Some((p, 0.0, f))
                 }
@@ -64,7 +66,7 @@ impl Remesher {
     }
 
     /// Cosine of the smallest angle of the faces around vertex `v` if it stood at `p`.
-    fn local_max_cosine(&self, v: u32, p: &Point) -> f64 {
+    pub(super) fn local_max_cosine(&self, v: u32, p: &Point) -> f64 {
         let m = &self.mesh;
         let mut hi = f64::NEG_INFINITY;
         for h in m.outgoing(v) {

@@ -36,11 +36,26 @@ pub struct RemeshReport {
     pub fixed_vertices: Vec<u32>,
     /// Iterations run.
     pub iterations: u32,
+    /// What became of the lattice seed: `applied`, `off` (not asked for) or `not applied: ` and the
+    /// reason (the mesh was then remeshed from M1 alone).
+    pub lattice_seed: String,
     /// Wall-clock time of the whole call.
     pub seconds: f64,
 }
 
-/// Measures `output` against `input` and fills the report.
+impl RemeshReport {
+    /// True when the lattice seed was applied ([`RemeshReport::lattice_seed`] is `applied`).
+    pub fn lattice_seed_applied(&self) -> bool {
+        self.lattice_seed == LATTICE_SEED_APPLIED
+    }
+}
+
+/// [`RemeshReport::lattice_seed`] when the seed was applied.
+pub(super) const LATTICE_SEED_APPLIED: &str = "applied";
+
+/// Measures `output` against `input` and fills the report. `sample_deviation` is the largest
+/// distance of an edge midpoint or face centroid of `output` from M1, measured by the fidelity guard
+/// ([`super::Remesher::reduce_deviation`]); the vertices are measured here.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn build(
     input: &TriMesh,
@@ -48,27 +63,31 @@ pub(super) fn build(
     reference: &Reference,
     output: &TriMesh,
     hints: &[u32],
+    sample_deviation: f64,
     opts: &RemeshOptions,
     corners: Vec<u32>,
     fixed_vertices: Vec<u32>,
+    lattice_seed: String,
     start: Instant,
 ) -> Result<RemeshReport> {
     let topo = output.topology()?;
     let output_curves = BoundaryCurves::new(output, &topo, DEFAULT_FEATURE_ANGLE_DEG);
     let quality = mesh_quality(output);
-    let surface_distance_max = surface_samples(output, hints)
+    let surface_distance_max = output
+        .positions
         .par_iter()
-        .with_min_len(super::PARALLEL_CHUNK)
-        .map(|(p, hint)| (reference.project_near(p, *hint).0 - p).norm())
-        .reduce(|| 0.0, f64::max);
+        .zip(hints)
+        .with_min_len(super::PROJECTION_CHUNK)
+        .map(|(p, &hint)| (reference.project_near(p, hint).0 - p).norm())
+        .reduce(|| sample_deviation, f64::max);
     let out_to_in = boundary_samples(output, &output_curves.loops)
         .par_iter()
-        .with_min_len(super::PARALLEL_CHUNK)
+        .with_min_len(super::PROJECTION_CHUNK)
         .map(|p| input_curves.project(p).map_or(0.0, |h| h.hit.distance_squared.sqrt()))
         .reduce(|| 0.0, f64::max);
     let in_to_out = boundary_samples(input, &input_curves.loops)
         .par_iter()
-        .with_min_len(super::PARALLEL_CHUNK)
+        .with_min_len(super::PROJECTION_CHUNK)
         .map(|p| output_curves.project(p).map_or(0.0, |h| h.hit.distance_squared.sqrt()))
         .reduce(|| 0.0, f64::max);
     Ok(RemeshReport {
@@ -78,26 +97,14 @@ pub(super) fn build(
         quality,
         surface_distance_max,
         boundary_deviation_max: out_to_in.max(in_to_out),
-        euler_characteristic: output.euler_characteristic(),
+        euler_characteristic: output.n_vertices() as i64 - topo.edges.len() as i64 + output.n_faces() as i64,
         boundary_loops: topo.boundary_loops.len(),
         corners,
         fixed_vertices,
         iterations: opts.iterations,
+        lattice_seed,
         seconds: start.elapsed().as_secs_f64(),
     })
-}
-
-/// Vertices, edge midpoints and face centroids, each with an M1 face near it to start the projection
-/// walk from (`hints[v]`: the face where output vertex `v` was last projected).
-fn surface_samples(mesh: &TriMesh, hints: &[u32]) -> Vec<(Point, u32)> {
-    let p = &mesh.positions;
-    let mut s: Vec<(Point, u32)> = p.iter().copied().zip(hints.iter().copied()).collect();
-    s.extend(mesh.edges().iter().map(|&[a, b]| (nalgebra::center(&p[a as usize], &p[b as usize]), hints[a as usize])));
-    s.extend(mesh.triangles.iter().map(|t| {
-        let [a, b, c] = t.map(|v| p[v as usize]);
-        (Point::from((a.coords + b.coords + c.coords) / 3.0), hints[t[0] as usize])
-    }));
-    s
 }
 
 /// Loop vertices and the quarter points of every loop segment.

@@ -1,4 +1,4 @@
-//! `shellgrid remesh IN.obj --length L [--iterations N] [--feature-angle D] -o OUT.obj [--json]`:
+//! `shellgrid remesh IN.obj --length L [--iterations N] [--feature-angle D] [--no-lattice-seed] -o OUT.obj [--json]`:
 //! isotropic remeshing (`shellgrid::remesh`), from a mesh file or a built-in roof (`--surface NAME`).
 
 use crate::common::{self, CliResult};
@@ -32,6 +32,9 @@ pub struct Args {
     /// Refuse to produce more faces than this.
     #[arg(long, default_value_t = RemeshOptions::DEFAULT_MAX_FACES)]
     pub max_faces: u64,
+    /// Remesh from the input alone, without the lattice seed (plain Botsch-Kobbelt iterations).
+    #[arg(long)]
+    pub no_lattice_seed: bool,
     /// Output mesh file (.obj, .off or .ply).
     #[arg(short, long)]
     pub output: PathBuf,
@@ -52,6 +55,7 @@ pub fn run(args: Args) -> CliResult {
         feature_angle_deg: args.feature_angle,
         fixed_vertices: args.fixed.clone(),
         max_faces: args.max_faces,
+        lattice_seed: !args.no_lattice_seed,
         ..RemeshOptions::new(args.length)
     };
     let (out, report) = remesh(&mesh, &opts)?;
