@@ -65,14 +65,9 @@ fn bars_on_every_builtin_roof() {
         assert!(r.quality.angle_min_deg >= 25.0, "{name}: min angle {}", r.quality.angle_min_deg);
         assert!(r.surface_distance_max <= 0.01 * l, "{name}: surface {}", r.surface_distance_max / l);
         assert!(r.boundary_deviation_max <= 0.01 * l, "{name}: boundary {}", r.boundary_deviation_max / l);
-        // CoV 0.075 is met on case-study (0.068) and dome (0.068); saddle (0.097) and courtyard (0.105)
-        // miss it (pymeshlab: 0.137 and 0.11 on the same inputs): measured levels pinned there.
-        let cov = match name {
-            "saddle" => 0.1,
-            "courtyard" => 0.107,
-            _ => 0.075,
-        };
-        assert!(r.quality.edge_length_cov <= cov, "{name}: CoV {}", r.quality.edge_length_cov);
+        // Measured 0.054-0.059 (pymeshlab: 0.126-0.137 on the same inputs).
+        assert!(r.quality.edge_length_cov <= 0.075, "{name}: CoV {}", r.quality.edge_length_cov);
+        assert!(r.lattice_seed_applied(), "{name}: lattice seed {}", r.lattice_seed);
     }
 }
 
@@ -162,12 +157,13 @@ fn adversarial_inputs_give_valid_isotropic_meshes() {
         );
         check_invariants(&mesh, &out, &r, l, what);
         assert!(r.quality.angle_min_deg >= 25.0, "{what}: min angle {}", r.quality.angle_min_deg);
-        // Measured 0.114-0.129 (pinned): inputs that need mostly splits keep 5-7 defects along their
-        // old long edges; the fan's 50-gon outline pins nodes every 1.26 L.
-        assert!(r.quality.edge_length_cov <= 0.13, "{what}: CoV {}", r.quality.edge_length_cov);
+        // Measured 0.071-0.094 (pinned): on these small inputs the outline band is a large share of
+        // the edges; the fan's 50-gon outline pins nodes every 1.26 L, and on the coarse curved
+        // grid the fidelity guard moves many vertices off the lattice.
+        assert!(r.quality.edge_length_cov <= 0.1, "{what}: CoV {}", r.quality.edge_length_cov);
+        assert!(r.lattice_seed_applied(), "{what}: lattice seed {}", r.lattice_seed);
         assert!(r.boundary_deviation_max <= 0.01 * l, "{what}: boundary {}", r.boundary_deviation_max / l);
-        // Flat faces bridging the creases of the coarse curved grid measure 0.011 L there (pinned).
-        assert!(r.surface_distance_max <= 0.012 * l, "{what}: surface {}", r.surface_distance_max / l);
+        assert!(r.surface_distance_max <= 0.01 * l, "{what}: surface {}", r.surface_distance_max / l);
         // Area is kept (planar or gently curved inputs, boundary on the original outline).
         assert!((out.area() - mesh.area()).abs() <= 0.01 * mesh.area(), "{what}: area");
     }
@@ -337,4 +333,50 @@ fn output_does_not_depend_on_the_thread_count() {
     assert_eq!(a, b);
     assert_eq!(ra.quality, rb.quality);
     assert_eq!(ra.surface_distance_max.to_bits(), rb.surface_distance_max.to_bits());
+}
+
+/// Interior vertices whose valence is not 6.
+fn irregular_interior(mesh: &TriMesh) -> usize {
+    let topo = mesh.topology().unwrap();
+    let mut boundary = vec![false; mesh.n_vertices()];
+    for v in topo.boundary_loops.iter().flatten() {
+        boundary[*v as usize] = true;
+    }
+    (0..mesh.n_vertices() as u32).filter(|&v| !boundary[v as usize] && topo.neighbors(v).len() != 6).count()
+}
+
+#[test]
+fn the_lattice_seed_removes_the_defects_plain_iterations_leave() {
+    // The saddle and the courtyard are the roofs whose anisotropic render meshes (cells 1.5 m x 0.4 m
+    // and 1.2 m x 0.45 m) leave plain Botsch-Kobbelt iterations with stretched lattice domains and
+    // scattered 5-7 defects (measured CoV 0.097 and 0.105, 151 and 113 irregular interior vertices).
+    for name in ["saddle", "courtyard"] {
+        let s = surfaces::builtin_cached(name).unwrap();
+        let l = s.mesh.bbox().plan_diagonal() / 40.0;
+        let (seeded, rs) = run(&s.mesh, l);
+        let (plain, rp) = remesh(&s.mesh, &RemeshOptions { lattice_seed: false, ..RemeshOptions::new(l) }).unwrap();
+        check_invariants(&s.mesh, &plain, &rp, l, name);
+        assert_eq!(rp.lattice_seed, "off");
+        let (cs, cp) = (rs.quality.edge_length_cov, rp.quality.edge_length_cov);
+        let (is, ip) = (irregular_interior(&seeded), irregular_interior(&plain));
+        println!("{name}: CoV seeded {cs:.4} plain {cp:.4}; irregular interior vertices {is} / {ip}");
+        assert!(cs < 0.7 * cp, "{name}: CoV seeded {cs} plain {cp}");
+        assert!(2 * is < ip, "{name}: irregular interior vertices seeded {is} plain {ip}");
+    }
+}
+
+#[test]
+fn a_mesh_that_cannot_be_flattened_is_remeshed_without_the_seed() {
+    // Normals down: the flattening refuses it, the remesher says why and goes on from M1.
+    let s = surfaces::builtin_cached("saddle").unwrap();
+    let mut down = s.mesh.clone();
+    for t in &mut down.triangles {
+        t.swap(1, 2);
+    }
+    let l = down.bbox().plan_diagonal() / 40.0;
+    let (out, r) = run(&down, l);
+    check_invariants(&down, &out, &r, l, "saddle, normals down");
+    assert!(r.lattice_seed.starts_with("not applied: flattening"), "{}", r.lattice_seed);
+    assert!(!r.lattice_seed_applied());
+    assert!(r.quality.angle_min_deg >= 25.0);
 }

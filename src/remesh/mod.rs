@@ -2,7 +2,8 @@
 //! same surface, with the same outline, holes and corners.
 //!
 //! Follows Botsch & Kobbelt, *A remeshing approach to multiresolution modeling* (SGP 2004), as
-//! pmp-library's `uniform_remeshing` and CGAL's `isotropic_remeshing` implement it. Each iteration:
+//! pmp-library's `uniform_remeshing` and CGAL's `isotropic_remeshing` implement it, started from a
+//! lattice seed. Each iteration:
 //! 1. split edges longer than 4/3 L at their midpoint (`split.rs`),
 //! 2. collapse edges shorter than 4/5 L unless that creates an edge longer than 4/3 L, folds a face or
 //!    breaks the link condition (`collapse.rs`),
@@ -14,17 +15,31 @@
 //! 4. tangential relaxation: area-weighted centroid, tangential component only (`relax.rs`),
 //! 5. projection onto M1 (`project.rs`).
 //!
+//! **Lattice seed** (`seed.rs`): before the first iteration (or, when M1 is finer than the output,
+//! before the second, on the first iteration's coarser mesh) the working mesh is replaced by an
+//! equilateral lattice of edge about 0.94 L laid over its ARAP flattening ([`crate::flatten`]) and
+//! clipped and snapped to the outline ([`crate::lattice`]), mapped back onto M1. Plain iterations
+//! from an anisotropic render mesh freeze stretched lattice domains and scattered 5-7 defects (the
+//! thresholds accept any edge in [0.8, 1.33] L, flips only act locally); the seed is regular
+//! wherever the roof is nearly developable, so the iterations only repair the outline band and
+//! the flattening's distortion. Inputs that cannot be flattened are remeshed from M1 alone; the
+//! report says which ([`RemeshReport::lattice_seed`]), and [`RemeshOptions::lattice_seed`] turns
+//! the seed off.
+//!
 //! Boundary vertices move only along the boundary polyline of their own loop of M1 (an arc-length
 //! parameter, `project.rs`); boundary edges are split and collapsed too, so the boundary gets the same
 //! spacing. Corners (boundary turning angle above `feature_angle_deg`) and `fixed_vertices` are
 //! locked: never moved, never collapsed away; so are M1 boundary vertices turning by more than 2
 //! degrees (kinks) where they lie at least 0.51 L apart, so that the output follows a coarse outline
 //! polyline instead of cutting its kinks. After the collapses each boundary run between locked
-//! vertices gets `round(length / L)` edges (`boundary.rs`). A final pass flips edges whose flip raises the smaller
-//! of the two triangles' minimum angles (caps and needles left by the valence flips), relaxes twice
-//! more and flips again; then four length-equalising sweeps (each vertex pulled along its edges by
-//! their excess over the mean length, tangentially, then projected) and the angle flips once more.
-//! These extra sweeps come after the `iterations` outer iterations and do not count as iterations.
+//! vertices gets `round(length / spacing)` edges (`boundary.rs`; the spacing is L, or the seed's).
+//! A final pass flips edges whose flip raises the smaller of the two triangles' minimum angles
+//! (caps and needles left by the valence flips), relaxes twice more and flips again; then four
+//! length-equalising sweeps (each vertex pulled along its edges by their excess over the mean
+//! length, tangentially, then projected) and the angle flips once more. Last, the fidelity guard
+//! (`fidelity.rs`) moves the few vertices next to an edge midpoint or face centroid farther than
+//! 0.009 L from M1 (faces bridging a crease of a coarse M1) a little within the surface. These
+//! extra steps come after the `iterations` outer iterations and do not count as iterations.
 //!
 //! Ears (a face with two boundary edges at a non-corner vertex) are avoided: a flip never leaves a
 //! boundary vertex with fewer edges than its target allows, and the link condition refuses collapses
@@ -112,16 +127,21 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
     let (info, topo) = mesh.validate_with_topology()?;
     check_options(mesh, opts, info.bbox.diagonal(), info.area)?;
     let curves = BoundaryCurves::new(mesh, &topo, opts.feature_angle_deg);
-    let mut r = Remesher::new(mesh, &topo, &curves, opts, info.euler_characteristic);
     // The lattice seed is laid over the coarser of M1 and the first iteration's mesh (the
-    // flattening's cost grows with the mesh it flattens).
+    // flattening's cost grows with the mesh it flattens). M1's flattening runs while the remesher
+    // is set up (both are pure functions of M1: the result does not depend on the thread count).
     let seed_spacing = seed::SEED_SPACING * opts.target_length;
     let seed_faces = info.area / (3f64.sqrt() / 4.0 * seed_spacing * seed_spacing);
-    let seed_before = if mesh.n_faces() as f64 <= seed_faces { 0 } else { 1 };
+    let seed_before = if mesh.n_faces() as f64 <= SEED_ON_M1_FACE_RATIO * seed_faces { 0 } else { 1 };
+    let flatten_m1 = opts.lattice_seed && seed_before == 0 && opts.iterations > 0;
+    let (mut r, mut m1_uv) = rayon::join(
+        || Remesher::new(mesh, &topo, &curves, opts, info.euler_characteristic),
+        || flatten_m1.then(|| seed::flat_positions(mesh, &topo)),
+    );
     let mut lattice_seed = String::from("off");
     for i in 0..opts.iterations {
         if opts.lattice_seed && i == seed_before {
-            let input = (i == 0).then_some((mesh, &topo));
+            let input = m1_uv.take().map(|uv| seed::SeedInput { mesh, topo: &topo, uv });
             lattice_seed = match r.seed_from_lattice(input) {
                 Ok(()) => report::LATTICE_SEED_APPLIED.into(),
                 Err(reason) => format!("not applied: {reason}"),
@@ -264,6 +284,11 @@ const FINAL_RELAXATION_SWEEPS: u32 = 2;
 /// sweeps): saddle 0.1036 -> 0.1006, courtyard 0.1094 -> 0.1063; 10 sweeps gain 0.001 more at
 /// 3% of the run time per sweep, 20 sweeps less than 0.001 beyond that.
 const LENGTH_SWEEPS: u32 = 4;
+
+/// The seed is laid over M1 itself (before the first iteration) when M1 has at most this many times
+/// the output's expected face count; over the first iteration's mesh otherwise. Flattening cost grows
+/// with the faces flattened, and one iteration on the input costs about as much as flattening it.
+const SEED_ON_M1_FACE_RATIO: f64 = 2.0;
 
 /// Smallest number of vertices (or samples) a parallel task handles: below it rayon's task overhead
 /// outweighs the work, so small meshes run on one thread.

@@ -28,6 +28,19 @@ use super::{Remesher, INVALID};
 use crate::lattice::{self, LatticeParams, PlanarDomain};
 use crate::mesh::{Point, Topology, TriMesh};
 
+/// The working mesh when it is still M1 (the seed laid before the first iteration), with its
+/// topology and its flat positions ([`flat_positions`], computed while the remesher is set up).
+pub(super) struct SeedInput<'a> {
+    pub mesh: &'a TriMesh,
+    pub topo: &'a Topology,
+    pub uv: Result<Vec<[f64; 2]>, String>,
+}
+
+/// The flat positions the seed is laid over ([`crate::flatten::seed_uv`]); the error names the cause.
+pub(super) fn flat_positions(mesh: &TriMesh, topo: &Topology) -> Result<Vec<[f64; 2]>, String> {
+    crate::flatten::seed_uv(mesh, topo).map_err(|e| format!("flattening: {e}"))
+}
+
 /// The replacement working mesh and its per-vertex attributes.
 struct Seed {
     mesh: TriMesh,
@@ -60,13 +73,14 @@ const KINK_SNAP: f64 = 0.3;
 impl Remesher {
     /// Replaces the working mesh by the lattice seed; returns false (mesh untouched) when the seed
     /// cannot be built (see the module documentation). Call on a compacted mesh.
-    pub(super) fn seed_from_lattice(&mut self, input: Option<(&TriMesh, &Topology)>) -> Result<(), String> {
+    pub(super) fn seed_from_lattice(&mut self, input: Option<SeedInput>) -> Result<(), String> {
         let (seed, spacing) = match input {
-            Some((mesh, topo)) => self.lattice_seed(mesh, topo)?,
+            Some(SeedInput { mesh, topo, uv }) => self.lattice_seed(mesh, topo, uv?)?,
             None => {
                 let (work, _) = self.mesh.to_trimesh();
                 let topo = work.topology().map_err(|e| e.to_string())?;
-                self.lattice_seed(&work, &topo)?
+                let uv = flat_positions(&work, &topo)?;
+                self.lattice_seed(&work, &topo, uv)?
             }
         };
         let kept = (
@@ -169,9 +183,8 @@ impl Remesher {
     }
 
     /// The seed over `work`, the working mesh as a [`TriMesh`] (same vertex indices) with its
-    /// topology `topo`, and the seed's boundary spacing.
-    fn lattice_seed(&self, work: &TriMesh, topo: &Topology) -> Result<(Seed, f64), String> {
-        let uv = crate::flatten::seed_uv(work, topo).map_err(|e| format!("flattening: {e}"))?;
+    /// topology `topo` and flat positions `uv`, and the seed's boundary spacing.
+    fn lattice_seed(&self, work: &TriMesh, topo: &Topology, uv: Vec<[f64; 2]>) -> Result<(Seed, f64), String> {
         // Corners and fixed vertices are corners of the flat domain, so the lattice's snap pins a
         // node onto each; kinks are inserted afterwards ([`Remesher::insert_kinks`]): pinning them
         // too can ask a loop for more corners than its L-spaced nodes (measured: the courtyard's
@@ -181,7 +194,10 @@ impl Remesher {
             pinned[v as usize] = true;
         }
         let spacing = SEED_SPACING * self.target;
-        let lattice_length = self.outline_spacing(spacing).clamp(0.8 * spacing, spacing);
+        // The lattice matches the spacing the outline will get (interior and boundary edges alike),
+        // but not below 0.92 of the seed spacing: on the dome, whose outline kinks force boundary
+        // edges of about 0.85 L, the floor gave CoV 0.056 with 2015 faces against 0.059 with 2158.
+        let lattice_length = self.outline_spacing(spacing).clamp(0.92 * spacing, spacing);
         let flags = topo.boundary_loops.iter().map(|l| l.iter().map(|&v| pinned[v as usize]).collect()).collect();
         let domain = PlanarDomain::with_topology(uv, work.triangles.clone(), topo, flags).map_err(|e| e.to_string())?;
         let (grid, _) = lattice::build(&domain, &LatticeParams { length: lattice_length, ..LatticeParams::default() })
@@ -307,5 +323,40 @@ impl Remesher {
             return Err("a lattice face would fold on M1".into());
         }
         Ok((seed, spacing))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{RemeshOptions, Remesher};
+    use crate::mesh::{BoundaryCurves, TriMesh, DEFAULT_FEATURE_ANGLE_DEG};
+
+    #[test]
+    fn the_seed_of_a_square_is_regular_inside_with_its_corners_pinned() {
+        let square =
+            TriMesh::from_flat(&[0.0, 0.0, 0.0, 10.0, 0.0, 0.0, 10.0, 10.0, 0.0, 0.0, 10.0, 0.0], &[0, 1, 2, 0, 2, 3])
+                .unwrap();
+        let (info, topo) = square.validate_with_topology().unwrap();
+        let curves = BoundaryCurves::new(&square, &topo, DEFAULT_FEATURE_ANGLE_DEG);
+        let opts = RemeshOptions::new(1.0);
+        let mut r = Remesher::new(&square, &topo, &curves, &opts, info.euler_characteristic);
+        let uv = super::flat_positions(&square, &topo);
+        r.seed_from_lattice(Some(super::SeedInput { mesh: &square, topo: &topo, uv })).unwrap();
+        let m = &r.mesh;
+        let live: Vec<u32> = (0..m.n_vertex_slots() as u32).filter(|&v| !m.vertex_deleted(v)).collect();
+        assert!(live.len() > 100, "{} vertices", live.len());
+        for &v in &live {
+            if !m.is_boundary_vertex(v) {
+                assert_eq!(m.valence(v), 6, "interior vertex {v} at {:?}", m.pos[v as usize]);
+            }
+        }
+        // The four corners are nodes at their exact positions, locked and tracked.
+        assert_eq!(r.tracked.len(), 4);
+        for (&t, &c) in r.tracked.iter().zip(&curves.corners) {
+            assert_eq!(m.pos[t as usize], square.positions[c as usize]);
+            assert!(r.locked[t as usize]);
+        }
+        // The spacing the boundary runs are balanced to from now on.
+        assert!((r.spacing - 0.94).abs() < 1e-12);
     }
 }

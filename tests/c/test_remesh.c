@@ -32,6 +32,7 @@ static void test_defaults(void) {
     CHECK(p.struct_size == sizeof(SgRemeshParams));
     CHECK(p.iterations == 10 && p.feature_angle_deg == 30.0 && p.max_faces == 5000000u);
     CHECK(p.target_length == 0.0 && p.fixed_vertices == NULL && p.n_fixed_vertices == 0);
+    CHECK(p.lattice_seed == 1 && p.reserved == 0);
     SgRemeshReport r = sg_remesh_report_default();
     CHECK(r.struct_size == sizeof(SgRemeshReport) && r.n_faces == 0);
 }
@@ -48,6 +49,17 @@ static void test_square(void) {
     CHECK(report.edge_length_min >= 0.05 && report.edge_length_max <= 0.16);
     CHECK(report.angle_min_deg >= 25.0 && report.edge_length_cov < 0.2);
     CHECK(report.boundary_deviation_max < 1e-9 && report.seconds >= 0.0);
+    CHECK(report.lattice_seed_applied == 1);
+
+    /* Without the lattice seed: plain iterations from the input, same invariants. */
+    SgRemeshParams plain = params(0.1);
+    plain.lattice_seed = 0;
+    SgRemeshReport plain_report = sg_remesh_report_default();
+    SgMesh *plain_mesh = NULL;
+    CHECK_STATUS(sg_remesh(SQUARE_XYZ, 4, SQUARE_TRI, 2, &plain, &plain_mesh, &plain_report), SG_OK);
+    CHECK(plain_report.lattice_seed_applied == 0 && plain_report.euler_characteristic == 1);
+    CHECK(plain_report.angle_min_deg >= 25.0 && plain_report.n_corners == 4);
+    sg_mesh_free(plain_mesh);
 
     size_t nv = 0, nt = 0;
     CHECK_STATUS(sg_mesh_counts(mesh, &nv, &nt), SG_OK);
