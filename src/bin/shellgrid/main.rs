@@ -53,6 +53,9 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // Start rayon's worker threads now (they are started on first use otherwise, inside the first
+    // timed call); an error here only means the pool exists already.
+    let _ = rayon::ThreadPoolBuilder::new().build_global();
     let result: common::CliResult = match cli.command {
         Command::Grid(args) => grid::run(args),
         Command::Surface(a) => surface::run(a),
