@@ -10,7 +10,7 @@
 /**
  * Bumped on every breaking change of the C ABI; bindings check it at load time.
  */
-#define SG_ABI_VERSION 1
+#define SG_ABI_VERSION 2
 
 /**
  * `SgFlattenParams.mode`: as-rigid-as-possible (default).

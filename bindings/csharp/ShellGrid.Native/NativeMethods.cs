@@ -15,7 +15,7 @@ namespace ShellGrid.Native
         internal const string Library = "shellgrid";
 
         /// <summary>SG_ABI_VERSION of the header these declarations mirror.</summary>
-        internal const uint ExpectedAbiVersion = 1;
+        internal const uint ExpectedAbiVersion = 2;
 
         /// <summary>The loaded library's ABI version (checked equal to ExpectedAbiVersion).</summary>
         internal static readonly uint LoadedAbiVersion;
