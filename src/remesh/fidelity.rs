@@ -1,6 +1,7 @@
-//! Fidelity guard, the last step: interior vertices next to a point of the output that lies farther
-//! than [`DEVIATION_GOAL`] L from M1 are moved a little within the surface where that brings their
-//! faces closer to M1.
+//! Fidelity guard, the last step: vertices next to a point of the output that lies farther than
+//! [`DEVIATION_GOAL`] L from M1 are moved a little within the surface (interior ones in their tangent
+//! plane, boundary ones along their M1 loop) where that brings their faces closer to M1, and long
+//! boundary chords that deviate are split.
 //!
 //! Why: M1 is usually a coarse render mesh whose creases (its edges, with dihedral angles of a few
 //! degrees) run under the output's faces. With every output vertex on M1, an output face or edge
@@ -9,11 +10,11 @@
 //! whatever the output's edge length. Moving one vertex of such a face onto or toward the crease
 //! removes most of it. The moves are small (at most [`MAX_STEP`] L), keep the vertex on M1, and are
 //! taken only when they keep every angle around the vertex at or above the smaller of its current
-//! value and the final-phase angle guard and every edge within [`EDGE_RANGE`] L, so lengths and
-//! angles barely change (a few vertices per thousand move).
+//! value and the final-phase angle guard, every edge within [`EDGE_RANGE`] L and no face folded, so
+//! lengths and angles barely change (about 2 % of the vertices move on the case study).
 //!
-//! Deviation is measured as the report measures it: edge midpoints and face centroids projected
-//! onto M1.
+//! Deviation is measured as the report measures it (edge midpoints and face centroids projected onto
+//! M1), and the guard's final measurement is the report's surface distance.
 
 use super::Remesher;
 use crate::mesh::{Point, Vector};

@@ -1,6 +1,7 @@
-//! Lattice seeding: after the first iterations, the working mesh is replaced by an equilateral
-//! lattice of edge L laid over its own flattening, mapped back onto M1; the remaining iterations
-//! then only have to repair the band along the outline and the flattening's metric distortion.
+//! Lattice seeding: before the first iteration (or after it, when M1 is much finer than the output)
+//! the working mesh is replaced by an equilateral lattice of edge about [`SEED_SPACING`] L laid over
+//! its flattening and mapped back onto M1; the iterations then only have to repair the band along
+//! the outline and the flattening's metric distortion.
 //!
 //! Why: Botsch & Kobbelt's split / collapse thresholds (4/5 L, 4/3 L) accept any lattice whose edges
 //! lie between them, so the first collapses of an anisotropic input (a render mesh with 1.5 m x
@@ -9,19 +10,20 @@
 //! stretch, and the thresholds never fire. Measured on the built-in saddle at L = plan diagonal / 40:
 //! 151 of 827 interior vertices irregular, and edges between regular vertices with CoV 0.073. A
 //! lattice over a near-isometric flattening (ARAP, [`crate::flatten`]) is regular by construction
-//! wherever the surface is nearly developable, which gridshell roofs are (the built-in roofs'
-//! integrated Gaussian curvature is below one 60-degree defect); the few defects that curvature
-//! needs appear where the later iterations split or collapse. This is the method's own steps (2)-(4)
-//! (flatten, lattice with snapped boundary, map back) applied at the remesh length.
+//! wherever the surface is nearly developable, as roofs mostly are (the dome's integrated Gaussian
+//! curvature, area / R^2 = 0.47, is less than half the angle deficit of one valence-5 vertex, pi / 3);
+//! the few defects curvature needs appear where the iterations split or collapse. This is the
+//! method's own steps (2)-(4) (flatten, lattice with snapped boundary, map back) at the remesh length.
 //!
-//! Corners, boundary kinks and fixed boundary vertices (every locked boundary vertex) are corner
-//! flags of the flat domain, so the lattice's boundary snap pins a node onto each; boundary nodes
-//! get their M1 arc-length parameter by interpolation along the working mesh's boundary edges, which
-//! lie on M1's loops; interior nodes are mapped barycentrically and projected onto M1; locked
-//! interior vertices take over the nearest interior node. Whenever a step cannot be done (the mesh
-//! is closed or has several components, the flattening or the lattice fails, a lock would be lost,
-//! a face would fold, the topology would change) the working mesh is left as it is and remeshing
-//! goes on without the seed: the outcome is reported, never an error.
+//! Corners and fixed boundary vertices are corner flags of the flat domain, so the lattice's boundary
+//! snap pins a node onto each; the other locked boundary vertices (kinks) take over the nearest free
+//! boundary node or split the boundary edge holding them. Boundary nodes get their M1 arc-length
+//! parameter by interpolation along the working mesh's boundary edges, which lie on M1's loops;
+//! interior nodes are mapped barycentrically and projected onto M1; locked interior vertices take
+//! over the nearest interior node. Whenever a step cannot be done (the flattening refuses the mesh,
+//! say for normals pointing down; the lattice cannot follow a narrow part; a hole is smaller than the
+//! lattice; a lock would be lost; a face would fold on M1) the working mesh is left as it is and
+//! remeshing goes on without the seed: the outcome is reported, never an error.
 
 use super::halfedge::HalfEdgeMesh;
 use super::{Remesher, INVALID};
@@ -71,7 +73,8 @@ pub(super) const SEED_SPACING: f64 = 0.94;
 const KINK_SNAP: f64 = 0.3;
 
 impl Remesher {
-    /// Replaces the working mesh by the lattice seed; returns false (mesh untouched) when the seed
+    /// Replaces the working mesh by the lattice seed, over `input` (M1, before the first iteration)
+    /// or over the current working mesh; returns the reason, with the state untouched, when the seed
     /// cannot be built (see the module documentation). Call on a compacted mesh.
     pub(super) fn seed_from_lattice(&mut self, input: Option<SeedInput>) -> Result<(), String> {
         let (seed, spacing) = match input {
@@ -99,9 +102,9 @@ impl Remesher {
         Ok(())
     }
 
-    /// The mean boundary edge length the outline will have: every run of an M1 loop between locked
-    /// vertices gets `round(arc / L)` edges (at least 1; a loop without locked vertices at least 3),
-    /// as [`Remesher::balance_boundary`] makes it.
+    /// The mean boundary edge length the outline will have at boundary spacing `spacing`: every run
+    /// of an M1 loop between locked vertices gets `round(arc / spacing)` edges (at least 1; a loop
+    /// without locked vertices at least 3), as [`Remesher::balance_boundary`] makes it.
     fn outline_spacing(&self, spacing: f64) -> f64 {
         let mut params: Vec<Vec<f64>> = vec![Vec::new(); self.reference.loops.len()];
         for v in 0..self.mesh.n_vertex_slots() {
@@ -138,6 +141,7 @@ impl Remesher {
                 loop_start[l as usize] = v as u32;
             }
         }
+        let mut placed = Vec::with_capacity(kinks.len());
         for k in kinks {
             let curve = &self.reference.loops[k.loop_index as usize];
             let start = loop_start[k.loop_index as usize];
@@ -171,11 +175,22 @@ impl Remesher {
                     self.locked[node as usize] = true;
                     self.param[node as usize] = k.param;
                     self.face_hint[node as usize] = k.face_hint;
+                    placed.push(node);
                     break;
                 }
                 v = w;
                 if v == start {
                     return Err("a boundary kink lies on no boundary edge of the seed".into());
+                }
+            }
+        }
+        // A kink node moved along the boundary must not fold a face next to it.
+        let m = &self.mesh;
+        for &v in &placed {
+            let m1_normal = self.reference.face_cross(self.face_hint[v as usize]);
+            for h in m.outgoing(v).filter(|&h| !m.is_boundary_halfedge(h)) {
+                if m.face_cross(m.face(h)).dot(&m1_normal) <= 0.0 {
+                    return Err("a boundary kink would fold a face of the seed".into());
                 }
             }
         }
@@ -241,7 +256,7 @@ impl Remesher {
                     }
                     pinned_node[v] = node as u32;
                     seed.locked[node] = true;
-                    (self.mesh.pos[v], self.param[v])
+                    (work.positions[v], self.param[v])
                 } else {
                     // The working mesh's boundary edge (a, b) follows M1's loop along the shorter arc.
                     let (pa, pb) = (self.param[a], self.param[b]);
@@ -265,7 +280,7 @@ impl Remesher {
         seed.kinks = (0..work.n_vertices())
             .filter(|&v| self.locked[v] && !pinned[v] && self.loop_of[v] != INVALID)
             .map(|v| Kink {
-                pos: self.mesh.pos[v],
+                pos: work.positions[v],
                 loop_index: self.loop_of[v],
                 param: self.param[v],
                 face_hint: self.face_hint[v],
@@ -291,7 +306,7 @@ impl Remesher {
             let node = if self.loop_of[v] != INVALID {
                 pinned_node[v]
             } else {
-                let p = self.mesh.pos[v];
+                let p = work.positions[v];
                 let nearest = (0..n)
                     .filter(|&u| seed.loop_of[u] == INVALID && !seed.locked[u])
                     .min_by(|&a, &b| {

@@ -71,7 +71,7 @@ namespace ShellGrid.Tests
             Check.Equal(4, lines.Length, "one line per entry point: " + string.Join(" | ", lines));
             foreach (string line in lines)
             {
-                Check.True(line.StartsWith("LOAD-ERROR ") && line.Contains("ABI version 999, this binding needs 1"), line);
+                Check.True(line.StartsWith("LOAD-ERROR ") && line.Contains("ABI version 999, this binding needs " + ShellGridLibrary.ExpectedAbiVersion), line);
             }
         }
 

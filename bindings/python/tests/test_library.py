@@ -83,7 +83,7 @@ def _fake_library(cc, tmp_path, source):
 
 def test_abi_mismatch_is_refused_at_load(cc, tmp_path):
     fake = _fake_library(cc, tmp_path, "#include <stdint.h>\nuint32_t sg_abi_version(void) { return 999; }\n")
-    with pytest.raises(shellgrid.LibraryLoadError, match="ABI version 999, this binding needs 1"):
+    with pytest.raises(shellgrid.LibraryLoadError, match=f"ABI version 999, this binding needs {_native.ABI_VERSION}"):
         _native.load(str(fake))
     # Through the public API in a fresh process: the first call fails, nothing else is called.
     r = run_python("import shellgrid\ntry:\n    shellgrid.version()\nexcept shellgrid.LibraryLoadError as e:\n"
@@ -93,7 +93,8 @@ def test_abi_mismatch_is_refused_at_load(cc, tmp_path):
 
 
 def test_missing_function_is_reported_at_load(cc, tmp_path):
-    fake = _fake_library(cc, tmp_path, "#include <stdint.h>\nuint32_t sg_abi_version(void) { return 1; }\n")
+    source = f"#include <stdint.h>\nuint32_t sg_abi_version(void) {{ return {_native.ABI_VERSION}; }}\n"
+    fake = _fake_library(cc, tmp_path, source)
     with pytest.raises(shellgrid.LibraryLoadError, match="has no function sg_version"):
         _native.load(str(fake))
 
