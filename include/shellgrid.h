@@ -403,16 +403,6 @@
 #define SG_VALUES_GENERATION 3
 
 /**
- * Default iterations: 10 (as pmp-library and the MeshLab comparison use).
- */
-#define RemeshOptions_DEFAULT_ITERATIONS 10
-
-/**
- * Default output size limit in faces.
- */
-#define RemeshOptions_DEFAULT_MAX_FACES 5000000
-
-/**
  * An immutable, thread-safe analysis result (opaque).
  */
 typedef struct SgFrameAnalysis SgFrameAnalysis;

@@ -90,6 +90,9 @@ pub struct RemeshOptions {
     pub lattice_seed: bool,
 }
 
+/// Rust-only defaults; the C ABI has `sg_remesh_params_default`.
+///
+/// cbindgen:ignore
 impl RemeshOptions {
     /// Default iterations: 10 (as pmp-library and the MeshLab comparison use).
     pub const DEFAULT_ITERATIONS: u32 = 10;
