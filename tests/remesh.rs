@@ -380,3 +380,19 @@ fn a_mesh_that_cannot_be_flattened_is_remeshed_without_the_seed() {
     assert!(!r.lattice_seed_applied());
     assert!(r.quality.angle_min_deg >= 25.0);
 }
+
+#[test]
+fn a_fine_input_is_seeded_after_its_first_iteration() {
+    // M1 with 16 times the output's faces: the seed is laid over the first iteration's (coarser)
+    // mesh instead of M1 itself; the bars hold the same.
+    let s = surfaces::builtin_cached("saddle").unwrap();
+    let fine = s.mesh.split_1_to_4().split_1_to_4();
+    let l = fine.bbox().plan_diagonal() / 40.0;
+    let (out, r) = run(&fine, l);
+    assert!(fine.n_faces() > 8 * r.faces, "{} input faces, {} output", fine.n_faces(), r.faces);
+    check_invariants(&fine, &out, &r, l, "saddle split twice");
+    assert!(r.lattice_seed_applied(), "{}", r.lattice_seed);
+    assert!(r.quality.edge_length_cov <= 0.075, "CoV {}", r.quality.edge_length_cov);
+    assert!(r.quality.angle_min_deg >= 25.0, "min angle {}", r.quality.angle_min_deg);
+    assert!(r.surface_distance_max <= 0.01 * l, "surface {}", r.surface_distance_max / l);
+}
