@@ -15,8 +15,8 @@
 //! 4. tangential relaxation: area-weighted centroid, tangential component only (`relax.rs`),
 //! 5. projection onto M1 (`project.rs`).
 //!
-//! **Lattice seed** (`seed.rs`): before the first iteration (or, when M1 is finer than the output,
-//! before the second, on the first iteration's coarser mesh) the working mesh is replaced by an
+//! **Lattice seed** (`seed.rs`): before the first iteration (or, when M1 has more than twice the
+//! output's faces, before the second, on the first iteration's coarser mesh) the working mesh is replaced by an
 //! equilateral lattice of edge about 0.94 L laid over its ARAP flattening ([`crate::flatten`]) and
 //! clipped and snapped to the outline ([`crate::lattice`]), mapped back onto M1. Plain iterations
 //! from an anisotropic render mesh freeze stretched lattice domains and scattered 5-7 defects (the
@@ -34,9 +34,9 @@
 //! polyline instead of cutting its kinks. After the collapses each boundary run between locked
 //! vertices gets `round(length / spacing)` edges (`boundary.rs`; the spacing is L, or the seed's).
 //! A final pass flips edges whose flip raises the smaller of the two triangles' minimum angles
-//! (caps and needles left by the valence flips), relaxes twice more and flips again; then four
-//! length-equalising sweeps (each vertex pulled along its edges by their excess over the mean
-//! length, tangentially, then projected) and the angle flips once more. Last, the fidelity guard
+//! (caps and needles left by the valence flips); then four length-equalising sweeps (each vertex
+//! pulled along its edges by their excess over the mean length, tangentially, then projected) and
+//! the angle flips once more. Last, the fidelity guard
 //! (`fidelity.rs`) moves the few vertices next to an edge midpoint or face centroid farther than
 //! 0.009 L from M1 (faces bridging a crease of a coarse M1) a little within the surface. These
 //! extra steps come after the `iterations` outer iterations and do not count as iterations.
@@ -85,8 +85,9 @@ pub struct RemeshOptions {
     /// CGAL; more sweeps measured no better on the built-in roofs).
     pub relaxation_steps: u32,
     /// Replace the working mesh by an equilateral lattice over its flattening before the first or
-    /// second iteration (default true; see the module documentation). Meshes that cannot be
-    /// flattened (closed, several components, normals down) are remeshed without it.
+    /// second iteration (default true; see the module documentation). Where the seed cannot be
+    /// built (normals down, a flattening or lattice that fails) the mesh is remeshed without it and
+    /// [`RemeshReport::lattice_seed`] says why.
     pub lattice_seed: bool,
 }
 
@@ -154,10 +155,6 @@ pub fn remesh(mesh: &TriMesh, opts: &RemeshOptions) -> Result<(TriMesh, RemeshRe
     }
     r.improve_angles();
     r.final_phase = true;
-    for _ in 0..FINAL_RELAXATION_SWEEPS {
-        r.relax_and_project();
-    }
-    r.improve_angles();
     r.equalize_lengths(LENGTH_SWEEPS);
     r.improve_angles();
     let sample_deviation = r.reduce_deviation();
@@ -277,15 +274,12 @@ fn kinks(loops: &[Vec<u32>], curves: &BoundaryCurves, reference: &Reference, loc
     kept
 }
 
-/// Relaxation sweeps after the last iteration's angle-improving flips (measured: edge-length CoV
-/// 0.0754 -> 0.0745 on the case study, lower on every built-in roof), followed by one more round of
-/// angle-improving flips.
-const FINAL_RELAXATION_SWEEPS: u32 = 2;
-
-/// Length-equalising sweeps after the final relaxation ([`Remesher::equalize_lengths`]), each
-/// followed by projection; measured at L = plan diagonal / 40 (edge-length CoV, without -> with 4
-/// sweeps): saddle 0.1036 -> 0.1006, courtyard 0.1094 -> 0.1063; 10 sweeps gain 0.001 more at
-/// 3% of the run time per sweep, 20 sweeps less than 0.001 beyond that.
+/// Length-equalising sweeps after the last iteration's angle-improving flips
+/// ([`Remesher::equalize_lengths`]), each followed by projection, then the angle flips once more;
+/// measured at L = plan diagonal / 40 (edge-length CoV, without -> with 4 sweeps): case-study
+/// 0.0600 -> 0.0590, dome 0.0565 -> 0.0558, saddle 0.0560 -> 0.0549, courtyard 0.0543 -> 0.0536.
+/// Two plain relaxation sweeps before them, which helped without the lattice seed, now change the
+/// CoV by less than 0.0004 and were dropped.
 const LENGTH_SWEEPS: u32 = 4;
 
 /// The seed is laid over M1 itself (before the first iteration) when M1 has at most this many times
