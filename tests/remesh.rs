@@ -349,7 +349,7 @@ fn irregular_interior(mesh: &TriMesh) -> usize {
 fn the_lattice_seed_removes_the_defects_plain_iterations_leave() {
     // The saddle and the courtyard are the roofs whose anisotropic render meshes (cells 1.5 m x 0.4 m
     // and 1.2 m x 0.45 m) leave plain Botsch-Kobbelt iterations with stretched lattice domains and
-    // scattered 5-7 defects (measured CoV 0.097 and 0.105, 151 and 113 irregular interior vertices).
+    // scattered 5-7 defects (measured CoV 0.098 and 0.105, 151 and 111 irregular interior vertices).
     for name in ["saddle", "courtyard"] {
         let s = surfaces::builtin_cached(name).unwrap();
         let l = s.mesh.bbox().plan_diagonal() / 40.0;
