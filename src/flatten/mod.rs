@@ -269,8 +269,9 @@ pub(crate) fn arap_uv(
 }
 
 /// The flat positions of `mesh` (valid, topology `topo`, normals up) for the remesher's lattice seed:
-/// [`arap_uv`] with a loose stop rule (at most 10 global steps, 1e-3 relative decrease; the seed is
-/// repaired by the remaining remeshing iterations), checked free of folds and boundary overlaps.
+/// [`arap_uv`] with a loose stop rule (at most 4 global steps, 1e-3 relative decrease: the seed is
+/// repaired by the remeshing iterations, and 4 or 10 steps gave the same remesh on the built-in
+/// roofs), checked free of folds and boundary overlaps.
 ///
 /// # Errors
 /// [`Error::FlattenNormalsDown`], [`Error::FlattenFolded`] and those of [`arap_uv`].
