@@ -1,11 +1,11 @@
 //! Integration tests of `shellgrid::remesh`: quality bars on every built-in roof, adversarial inputs,
-//! bad input and determinism. Run in release mode (`cargo test --release --test remesh`).
+//! the lattice seed (its effect, its off switch and its fallback), bad input and determinism. Run in
+//! release mode (`cargo test --release --test remesh`).
 //!
 //! Issue 3 asks, on every built-in roof at L = plan diagonal / 40 and 10 iterations, for edge-length
 //! CoV <= 0.075, min angle >= 25 deg, edges in [0.5 L, 1.6 L], distance to M1 <= 0.01 L and boundary
-//! Hausdorff <= 0.01 L. The assertions below check every bar on every roof except the CoV on the
-//! saddle and the courtyard, which miss it (see BENCHMARKS.md `## remesh` for the measured table):
-//! there the test pins the measured level so a regression still fails, and the comment says so.
+//! Hausdorff <= 0.01 L. `bars_on_every_builtin_roof` checks every bar on every roof (BENCHMARKS.md
+//! `## remesh` has the measured table); the adversarial inputs pin their measured CoV level.
 
 use shellgrid::mesh::{BoundaryCurves, Point, TriMesh, DEFAULT_FEATURE_ANGLE_DEG};
 use shellgrid::remesh::{mesh_quality, remesh, RemeshOptions, RemeshReport};
