@@ -13,7 +13,8 @@ use std::f64::consts::FRAC_PI_3;
 /// New faces of a flip must keep their normals within 60 degrees of both old faces' normals.
 const MIN_NORMAL_COSINE: f64 = 0.5;
 /// Gain in the cosine of the smaller minimum angle of a flip's two faces that makes an angle-driven
-/// flip (and a valence-neutral one) worth it: any real gain. Measured at L = plan diagonal / 40 for
+/// flip (and a valence-neutral one) worth it: any real gain. Measured (before the lattice seed, on
+/// plain iterations from M1) at L = plan diagonal / 40 for
 /// the valence-neutral flips against a gain of 0.05 rad (3 degrees): saddle edge-length CoV 0.1006 ->
 /// 0.0973 (5-7 dislocations glide further and annihilate: 161 -> 151 interior defects), other roofs
 /// within 0.001. Angles are compared through their cosines, so no `acos` is evaluated.
