@@ -22,13 +22,7 @@ impl Remesher {
                 let target = ((arc / self.spacing).round() as usize).max(min);
                 if run.len() < target {
                     let &h = run.iter().max_by(|&&a, &&b| self.len(a).total_cmp(&self.len(b)).then(b.cmp(&a))).unwrap();
-                    let (a, b) = (self.mesh.from(h), self.mesh.to(h));
-                    let (p, l, s) = self.split_point(a, b, true);
-                    self.mesh.split(h >> 1, p);
-                    self.locked.push(false);
-                    self.loop_of.push(l);
-                    self.param.push(s);
-                    self.face_hint.push(self.face_hint[a as usize]);
+                    self.split_at_midpoint(h, true);
                 } else if run.len() > target {
                     let mut order: Vec<u32> = run.clone();
                     order.sort_by(|&a, &b| self.len(a).total_cmp(&self.len(b)).then(a.cmp(&b)));

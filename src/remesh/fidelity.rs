@@ -123,11 +123,6 @@ impl Remesher {
         worst
     }
 
-    /// Smallest-angle cosine of the faces around `v` if it stood at `p`.
-    fn fan_max_cosine(&self, p: &Point, v: u32) -> f64 {
-        self.fan(v).map(|(a, b)| super::flip::max_cosine(p, &a, &b)).fold(f64::NEG_INFINITY, f64::max)
-    }
-
     /// Tries the trial moves of vertex `v` (in the tangent plane, or along its M1 loop for a boundary
     /// vertex) and takes the one with the smallest local deviation if it beats the current position;
     /// returns whether `v` moved.
@@ -141,7 +136,7 @@ impl Remesher {
         let u = n.cross(&seed_axis).normalize();
         let w = n.cross(&u);
         let boundary = self.loop_of[v as usize] != super::INVALID;
-        let angle_floor = self.fan_max_cosine(&p, v).max(super::relax::ANGLE_GUARD.cos());
+        let angle_floor = self.local_max_cosine(v, &p).max(super::relax::ANGLE_GUARD.cos());
         let (lo, hi) = (EDGE_RANGE.0 * self.target, EDGE_RANGE.1 * self.target);
         let goal = DEVIATION_GOAL * self.target;
         // (deviation, position, M1 face, boundary parameter)
@@ -175,7 +170,7 @@ impl Remesher {
                 let m = &self.mesh;
                 let lengths_ok = m.outgoing(v).all(|h| (lo..=hi).contains(&(m.pos[m.to(h) as usize] - q).norm()));
                 let unfolded = self.fan(v).all(|(a, b)| (a - q).cross(&(b - q)).dot(&n) > 0.0);
-                if !lengths_ok || !unfolded || self.fan_max_cosine(&q, v) > angle_floor {
+                if !lengths_ok || !unfolded || self.local_max_cosine(v, &q) > angle_floor {
                     continue;
                 }
                 let deviation = self.local_deviation(v, &q, best.0);
@@ -210,12 +205,7 @@ impl Remesher {
             if (self.mesh.pos[b as usize] - self.mesh.pos[a as usize]).norm() < 2.0 * MIN_SPLIT_HALF * self.target {
                 continue;
             }
-            let (p, l, s) = self.split_point(a, b, true);
-            let v = self.mesh.split(e, p);
-            self.locked.push(false);
-            self.loop_of.push(l);
-            self.param.push(s);
-            self.face_hint.push(self.face_hint[a as usize]);
+            let v = self.split_at_midpoint(2 * e, true);
             dev.edge.resize(self.mesh.n_edge_slots(), 0.0);
             dev.face.resize(self.mesh.n_face_slots(), 0.0);
             dev.remeasure_around(self, v);

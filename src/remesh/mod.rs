@@ -406,6 +406,29 @@ impl Remesher {
         }
     }
 
+    /// Splits edge `e` at `p` and gives the new vertex its attributes: unlocked, on boundary loop
+    /// `loop_index` at arc-length parameter `param` (`INVALID` and 0 inside), projection walks
+    /// starting from M1 face `face_hint`. Returns the new vertex.
+    fn split_edge(&mut self, e: u32, p: Point, loop_index: u32, param: f64, face_hint: u32) -> u32 {
+        let v = self.mesh.split(e, p);
+        debug_assert_eq!(v as usize, self.locked.len());
+        self.locked.push(false);
+        self.loop_of.push(loop_index);
+        self.param.push(param);
+        self.face_hint.push(face_hint);
+        v
+    }
+
+    /// Splits the edge of half-edge `h` at [`Remesher::split_point`] of its ends (the midpoint, or
+    /// for a `boundary` edge the arc midpoint on M1's loop), the new vertex's projection starting
+    /// from the face of `h`'s origin. Returns the new vertex.
+    fn split_at_midpoint(&mut self, h: u32, boundary: bool) -> u32 {
+        let (a, b) = (self.mesh.from(h), self.mesh.to(h));
+        let (p, l, s) = self.split_point(a, b, boundary);
+        let hint = self.face_hint[a as usize];
+        self.split_edge(h >> 1, p, l, s, hint)
+    }
+
     /// Where a split of edge (a, b) puts its new vertex, with its loop and boundary parameter:
     /// the midpoint, or for a boundary edge the midpoint along the M1 boundary arc between a and b.
     fn split_point(&self, a: u32, b: u32, boundary: bool) -> (Point, u32, f64) {

@@ -65,11 +65,12 @@ impl Remesher {
         }
     }
 
-    /// Cosine of the smallest angle of the faces around vertex `v` if it stood at `p`.
+    /// Cosine of the smallest angle of the faces around vertex `v` if it stood at `p` (boundary
+    /// half-edges, which have no face, are skipped).
     pub(super) fn local_max_cosine(&self, v: u32, p: &Point) -> f64 {
         let m = &self.mesh;
         let mut hi = f64::NEG_INFINITY;
-        for h in m.outgoing(v) {
+        for h in m.outgoing(v).filter(|&h| !m.is_boundary_halfedge(h)) {
             let a = m.pos[m.to(h) as usize];
             let b = m.pos[m.to(m.next(h)) as usize];
             hi = hi.max(super::flip::max_cosine(p, &a, &b));

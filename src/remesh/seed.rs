@@ -163,12 +163,7 @@ impl Remesher {
                         self.mesh.pos[take.0 as usize] = k.pos;
                         take.0
                     } else if take.1 > 1e-9 * self.target {
-                        let node = self.mesh.split(h >> 1, k.pos);
-                        self.locked.push(false);
-                        self.loop_of.push(k.loop_index);
-                        self.param.push(0.0);
-                        self.face_hint.push(0);
-                        node
+                        self.split_edge(h >> 1, k.pos, k.loop_index, k.param, k.face_hint)
                     } else {
                         return Err("a boundary kink coincides with a locked node".into());
                     };

@@ -22,16 +22,8 @@ impl Remesher {
                 if self.mesh.edge_deleted(e) || self.mesh.edge_length(e) <= self.high {
                     continue;
                 }
-                let h = 2 * e;
-                let (a, b) = (self.mesh.from(h), self.mesh.to(h));
                 let boundary = self.mesh.is_boundary_edge(e);
-                let (p, l, s) = self.split_point(a, b, boundary);
-                let v = self.mesh.split(e, p);
-                debug_assert_eq!(v as usize, self.locked.len());
-                self.locked.push(false);
-                self.loop_of.push(l);
-                self.param.push(s);
-                self.face_hint.push(self.face_hint[a as usize]);
+                self.split_at_midpoint(2 * e, boundary);
                 splits += 1;
             }
             total += splits;
