@@ -157,7 +157,7 @@ fn adversarial_inputs_give_valid_isotropic_meshes() {
         );
         check_invariants(&mesh, &out, &r, l, what);
         assert!(r.quality.angle_min_deg >= 25.0, "{what}: min angle {}", r.quality.angle_min_deg);
-        // Measured 0.071-0.094 (pinned): on these small inputs the outline band is a large share of
+        // Measured 0.071-0.095 (pinned): on these small inputs the outline band is a large share of
         // the edges; the fan's 50-gon outline pins nodes every 1.26 L, and on the coarse curved
         // grid the fidelity guard moves many vertices off the lattice.
         assert!(r.quality.edge_length_cov <= 0.1, "{what}: CoV {}", r.quality.edge_length_cov);
