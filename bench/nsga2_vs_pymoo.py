@@ -5,7 +5,7 @@ Usage (from the repository root):
     pip install pymoo            # tested with pymoo 0.6.2
     cargo build --release
     python3 bench/nsga2_vs_pymoo.py [--seeds 1 2 3 4 5] [--population 100] [--generations 100]
-                                    [--shellgrid target/release/shellgrid] [--threads N]
+                                    [--shellgrid target/release/shellgrid] [--threads N] [--repeat 3]
 
 For each problem (ZDT1, ZDT2, ZDT3 with 30 variables; DTLZ2 with 12 variables and 3 objectives) and seed it
 runs pymoo's NSGA2 with its defaults (SBX eta 15 prob 0.9, PM eta 20, binary tournament, duplicate
@@ -15,7 +15,9 @@ with the reference point 1.1 per objective (pymoo's HV indicator for pymoo's fro
 exact value for its front, cross-checked with pymoo's indicator on the pareto.csv of a second, untimed
 run with -o). Times: wall clock and CPU time (the CPU time is the fairer figure on a loaded machine):
 pymoo's `minimize` call (wall, and process CPU time), shellgrid's whole process (start-up, JSON output;
-wall, and the child's CPU time from getrusage). Prints one table with means over seeds and the ratios.
+wall, and the child's CPU time from getrusage). Each side's time per seed is the fastest of `--repeat` runs
+(both sides are deterministic, so the repeats give the same front; taking the fastest removes the noise of a
+shared machine and the first run's cold caches). Prints one table with means over seeds and the ratios.
 """
 
 import argparse
@@ -43,13 +45,18 @@ PROBLEMS = {
 }
 
 
-def run_pymoo(name, seed, population, generations):
+def run_pymoo(name, seed, population, generations, repeat):
     problem = PROBLEMS[name]()
-    t0, c0 = time.perf_counter(), time.process_time()
-    res = minimize(problem, NSGA2(pop_size=population), ("n_gen", generations), seed=seed, verbose=False)
-    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-    hv = HV(ref_point=np.full(problem.n_obj, 1.1))(res.F)
-    return hv, wall, cpu
+    walls, cpus, hvs = [], [], set()
+    for _ in range(repeat):
+        t0, c0 = time.perf_counter(), time.process_time()
+        res = minimize(problem, NSGA2(pop_size=population), ("n_gen", generations), seed=seed, verbose=False)
+        walls.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
+        hvs.add(HV(ref_point=np.full(problem.n_obj, 1.1))(res.F))
+    if len(hvs) != 1:
+        sys.exit(f"{name} seed {seed}: pymoo's repeated runs gave different hypervolumes {sorted(hvs)}")
+    return hvs.pop(), min(walls), min(cpus)
 
 
 def children_cpu():
@@ -57,14 +64,20 @@ def children_cpu():
     return r.ru_utime + r.ru_stime
 
 
-def run_shellgrid(exe, name, seed, population, generations, threads):
+def run_shellgrid(exe, name, seed, population, generations, threads, repeat):
     cmd = [exe, "optimize", "--benchmark", name, "--seed", str(seed), "--population", str(population),
            "--generations", str(generations), "--json"]
     if threads:
         cmd += ["--threads", str(threads)]
-    t0, c0 = time.perf_counter(), children_cpu()
-    proc = subprocess.run(cmd, check=True, capture_output=True, text=True)
-    wall, cpu = time.perf_counter() - t0, children_cpu() - c0
+    walls, cpus, outputs = [], [], set()
+    for _ in range(repeat):
+        t0, c0 = time.perf_counter(), children_cpu()
+        proc = subprocess.run(cmd, check=True, capture_output=True, text=True)
+        walls.append(time.perf_counter() - t0)
+        cpus.append(children_cpu() - c0)
+        outputs.add(json.loads(proc.stdout)["hypervolume"])
+    if len(outputs) != 1:
+        sys.exit(f"{name} seed {seed}: shellgrid's repeated runs gave different hypervolumes {sorted(outputs)}")
     summary = json.loads(proc.stdout)
     with tempfile.TemporaryDirectory() as out:
         subprocess.run(cmd + ["-o", out], check=True, capture_output=True, text=True)
@@ -75,7 +88,7 @@ def run_shellgrid(exe, name, seed, population, generations, threads):
     hv_check = HV(ref_point=np.full(n_obj, 1.1))(front)
     if abs(hv_check - summary["hypervolume"]) > 1e-9:
         sys.exit(f"{name} seed {seed}: shellgrid HV {summary['hypervolume']} but pymoo's indicator gives {hv_check}")
-    return summary["hypervolume"], wall, cpu
+    return summary["hypervolume"], min(walls), min(cpus)
 
 
 def main():
@@ -86,6 +99,7 @@ def main():
     ap.add_argument("--shellgrid", default=os.path.join("target", "release", "shellgrid"))
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--problems", nargs="+", default=list(PROBLEMS))
+    ap.add_argument("--repeat", type=int, default=3, help="runs per seed and side; the fastest is timed")
     args = ap.parse_args()
 
     header = (f"{'problem':8} {'pymoo HV':>9} {'sg HV':>9} {'HV ratio':>8} {'pymoo wall':>10} {'sg wall':>8} "
@@ -98,12 +112,12 @@ def main():
     for name in args.problems:
         p_hv, p_wall, p_cpu, s_hv, s_wall, s_cpu = [], [], [], [], [], []
         for seed in args.seeds:
-            hv, wall, cpu = run_pymoo(name, seed, args.population, args.generations)
+            hv, wall, cpu = run_pymoo(name, seed, args.population, args.generations, args.repeat)
             p_hv.append(hv)
             p_wall.append(wall)
             p_cpu.append(cpu)
             hv, wall, cpu = run_shellgrid(args.shellgrid, name, seed, args.population, args.generations,
-                                          args.threads)
+                                          args.threads, args.repeat)
             s_hv.append(hv)
             s_wall.append(wall)
             s_cpu.append(cpu)

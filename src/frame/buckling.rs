@@ -92,41 +92,50 @@ struct Subdivided<'a> {
     parts: usize,
     /// Free DOFs of the unsubdivided model (the interior DOFs follow them).
     n_end: usize,
-    /// Per beam member (truss members are not subdivided): its interior chain.
-    chains: Vec<Chain>,
-    /// Sub-elements with their 12 equation numbers and axial force (N); an interior node has no
-    /// model node index, so the elements' own `nodes` are unused (left 0).
-    sub_elements: Vec<(Element, [u32; 12], f64)>,
+    /// Every member, in member order.
+    members: Vec<MemberChain>,
+    /// Number of chains (beam members when `parts >= 2`).
+    n_chains: usize,
+    /// `L_m^-1` then `K_mm^-1` (each `6 (s - 1)` square, row major) of every chain, contiguous.
+    chain_matrices: Vec<f64>,
+}
+
+/// One member of the subdivided model.
+struct MemberChain {
+    /// One of its identical sub-elements (the member itself when it is not subdivided).
+    sub: Element,
+    /// Axial force of the static load case (N, tension positive).
+    axial: f64,
+    /// Equation numbers of the member's end nodes (`RESTRAINED` for supported DOFs).
+    ends: [u32; 12],
+    /// The interior chain of a subdivided beam member.
+    chain: Option<Chain>,
 }
 
 struct Chain {
-    /// `L_m^-1` of the interior block `K_mm = L_m L_m^T` (`6 (s - 1)` square, row major).
-    linv: Vec<f64>,
-    /// `K_mm^-1` (row major).
-    inv: Vec<f64>,
     /// Coupling block `B` (rows: the first node of a sub-element, columns: the second), row major.
     b: [[f64; 6]; 6],
-    /// Equation numbers of the member's end nodes (`RESTRAINED` for supported DOFs).
-    ends: [u32; 12],
     /// First interior equation.
     first: usize,
+    /// Offset of its `L_m^-1` in `Subdivided::chain_matrices` (`K_mm^-1` follows).
+    matrices: usize,
 }
 
 impl<'a> Subdivided<'a> {
     fn new(frame: &'a PreparedFrame, axial: &[f64], parts: usize) -> Result<Self> {
         let n_end = frame.dofs.n_free;
-        let mut chains = Vec::new();
-        let mut sub_elements = Vec::with_capacity(frame.elements.len() * parts);
-        let mut next = n_end;
+        let m = 6 * (parts - 1);
+        let mut members = Vec::with_capacity(frame.elements.len());
+        let mut chain_matrices = Vec::new();
+        let mut n_chains = 0;
         for (e, &n_axial) in frame.elements.iter().zip(axial) {
             let ends = frame.dofs.element_dofs(e);
             if e.truss || parts == 1 {
-                sub_elements.push((*e, ends, n_axial));
+                members.push(MemberChain { sub: *e, axial: n_axial, ends, chain: None });
                 continue;
             }
             let sub = Element { length: e.length / parts as f64, ..*e };
             let k = sub.global_stiffness();
-            let m = 6 * (parts - 1);
             // K_mm: block tridiagonal, diagonal C + A, off-diagonal B (node t, node t + 1)
             let mut kmm = vec![0.0; m * m];
             for t in 0..parts - 1 {
@@ -146,100 +155,200 @@ impl<'a> Subdivided<'a> {
                 reason: "a subdivided member's interior stiffness is not positive definite".into(),
             })?;
             let b: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| k[r][6 + c]));
-            // sub-element equations: end i, interior nodes, end j
-            let node_dofs = |t: usize| -> [u32; 6] {
-                if t == 0 {
-                    std::array::from_fn(|q| ends[q])
-                } else if t == parts {
-                    std::array::from_fn(|q| ends[6 + q])
-                } else {
-                    std::array::from_fn(|q| (next + 6 * (t - 1) + q) as u32)
-                }
-            };
-            for t in 0..parts {
-                let (di, dj) = (node_dofs(t), node_dofs(t + 1));
-                let d: [u32; 12] = std::array::from_fn(|q| if q < 6 { di[q] } else { dj[q - 6] });
-                sub_elements.push((Element { nodes: [0, 0], ..sub }, d, n_axial));
-            }
-            chains.push(Chain { linv, inv, b, ends, first: next });
-            next += m;
+            let chain = Chain { b, first: n_end + n_chains * m, matrices: chain_matrices.len() };
+            chain_matrices.extend(linv);
+            chain_matrices.extend(inv);
+            members.push(MemberChain { sub, axial: n_axial, ends, chain: Some(chain) });
+            n_chains += 1;
         }
-        Ok(Subdivided { frame, parts, n_end, chains, sub_elements })
+        Ok(Subdivided { frame, parts, n_end, members, n_chains, chain_matrices })
     }
 
     fn n(&self) -> usize {
-        self.n_end + self.chains.len() * 6 * (self.parts - 1)
+        self.n_end + self.n_chains * self.interior_len()
+    }
+
+    /// DOFs of one chain's interior nodes.
+    fn interior_len(&self) -> usize {
+        6 * (self.parts - 1)
+    }
+
+    /// `(L_m^-1, K_mm^-1)` of a chain.
+    fn chain_factors(&self, ch: &Chain) -> (&[f64], &[f64]) {
+        let mm = self.interior_len().pow(2);
+        self.chain_matrices[ch.matrices..ch.matrices + 2 * mm].split_at(mm)
+    }
+
+    /// The interior rows of `W^-T x`: `out = L_m^-T x_m - K_mm^-1 K_me u`, with `u` the chain's end
+    /// values of `W^-T x` (already solved) and `x_m` its interior values of `x`. `w` is scratch of
+    /// the interior length.
+    fn interior_of_w_inv_t(&self, ch: &Chain, u: &[f64; 12], xm: &[f64], w: &mut [f64], out: &mut [f64]) {
+        let m = self.interior_len();
+        let (linv, inv) = self.chain_factors(ch);
+        // K_me u: first interior node B^T u_i, last B u_j (the same node when m = 6)
+        w.iter_mut().for_each(|v| *v = 0.0);
+        for r in 0..6 {
+            let (mut wi, mut wj) = (0.0, 0.0);
+            for c in 0..6 {
+                wi += ch.b[c][r] * u[c];
+                wj += ch.b[r][c] * u[6 + c];
+            }
+            w[r] += wi;
+            w[m - 6 + r] += wj;
+        }
+        mat_t_vec_into(linv, m, xm, out);
+        mat_vec_sub(inv, m, w, out);
+    }
+
+    /// The interior rows of `W^-1 z`, `out = L_m^-1 z_m`, and the chain's share of its end rows
+    /// before the static solve: `z_e -= K_em K_mm^-1 z_m`. `t` is scratch of the interior length.
+    fn condense_interior(
+        &self,
+        ch: &Chain,
+        ends: &[u32; 12],
+        zm: &[f64],
+        ze: &mut [f64],
+        t: &mut [f64],
+        out: &mut [f64],
+    ) {
+        let m = self.interior_len();
+        let (linv, inv) = self.chain_factors(ch);
+        mat_vec_into(inv, m, zm, t);
+        // K_em t: end i gets B t_first, end j gets B^T t_last
+        for r in 0..6 {
+            let (mut fi, mut fj) = (0.0, 0.0);
+            for c in 0..6 {
+                fi += ch.b[r][c] * t[c];
+                fj += ch.b[c][r] * t[m - 6 + c];
+            }
+            if ends[r] != RESTRAINED {
+                ze[ends[r] as usize] -= fi;
+            }
+            if ends[6 + r] != RESTRAINED {
+                ze[ends[6 + r] as usize] -= fj;
+            }
+        }
+        mat_vec_into(linv, m, zm, out);
     }
 
     /// `z = W^-1 z` in place: `z_m <- L_m^-1 z_m`, `z_e <- L_S^-1 (z_e - K_em K_mm^-1 z_m)`.
     fn w_inv(&self, z: &mut [f64]) {
-        let m = 6 * (self.parts - 1);
+        let m = self.interior_len();
         let (ze, zm) = z.split_at_mut(self.n_end);
-        let (mut t, mut w) = (vec![0.0; m], vec![0.0; m]);
-        for ch in &self.chains {
+        let (mut copy, mut t) = (vec![0.0; m], vec![0.0; m]);
+        for (ch, mem) in self.members.iter().filter_map(|mem| Some((mem.chain.as_ref()?, mem))) {
             let y = &mut zm[ch.first - self.n_end..ch.first - self.n_end + m];
-            mat_vec_into(&ch.inv, m, y, &mut t);
-            // z_e -= K_em t: end i gets B t_first, end j gets B^T t_last
-            let (t_first, t_last): ([f64; 6], [f64; 6]) =
-                (std::array::from_fn(|c| t[c]), std::array::from_fn(|c| t[m - 6 + c]));
-            for r in 0..6 {
-                let (mut fi, mut fj) = (0.0, 0.0);
-                for c in 0..6 {
-                    fi += ch.b[r][c] * t_first[c];
-                    fj += ch.b[c][r] * t_last[c];
-                }
-                if ch.ends[r] != RESTRAINED {
-                    ze[ch.ends[r] as usize] -= fi;
-                }
-                if ch.ends[6 + r] != RESTRAINED {
-                    ze[ch.ends[6 + r] as usize] -= fj;
-                }
-            }
-            w.copy_from_slice(y);
-            mat_vec_into(&ch.linv, m, &w, y);
+            copy.copy_from_slice(y);
+            self.condense_interior(ch, &mem.ends, &copy, ze, &mut t, y);
         }
         self.frame.factor.half_solve(ze);
     }
 
     /// `x = W^-T x` in place: `x_e <- L_S^-T x_e`, `x_m <- L_m^-T x_m - K_mm^-1 K_me x_e`.
     fn w_inv_t(&self, x: &mut [f64]) {
-        let m = 6 * (self.parts - 1);
+        let m = self.interior_len();
         let (xe, xm) = x.split_at_mut(self.n_end);
         self.frame.factor.half_solve_transpose(xe);
-        let (mut t, mut w) = (vec![0.0; m], vec![0.0; m]);
-        for ch in &self.chains {
-            // K_me x_e: first interior node B^T u_i, last B u_j
-            w.iter_mut().for_each(|v| *v = 0.0);
-            let u: [f64; 12] =
-                std::array::from_fn(|q| if ch.ends[q] == RESTRAINED { 0.0 } else { xe[ch.ends[q] as usize] });
-            for r in 0..6 {
-                let (mut wi, mut wj) = (0.0, 0.0);
-                for c in 0..6 {
-                    wi += ch.b[c][r] * u[c];
-                    wj += ch.b[r][c] * u[6 + c];
-                }
-                w[r] += wi;
-                w[m - 6 + r] += wj;
-            }
-            mat_vec_into(&ch.inv, m, &w, &mut t);
+        let (mut copy, mut w) = (vec![0.0; m], vec![0.0; m]);
+        for (ch, mem) in self.members.iter().filter_map(|mem| Some((mem.chain.as_ref()?, mem))) {
+            let u = gather(xe, &mem.ends);
             let y = &mut xm[ch.first - self.n_end..ch.first - self.n_end + m];
-            w.copy_from_slice(y);
-            mat_t_vec_into(&ch.linv, m, &w, y);
-            y.iter_mut().zip(&t).for_each(|(a, b)| *a -= b);
+            copy.copy_from_slice(y);
+            self.interior_of_w_inv_t(ch, &u, &copy, &mut w, y);
         }
     }
 
-    /// `y = G x` with `G = -Kg`, element by element.
-    fn g_product(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64]) {
-        y.iter_mut().for_each(|v| *v = 0.0);
-        for (e, d, n) in &self.sub_elements {
-            let ug: [f64; 12] = std::array::from_fn(|q| if d[q] == RESTRAINED { 0.0 } else { x[d[q] as usize] });
-            let f = e.geometric_product(*n, torsion, &ug);
-            for q in 0..12 {
-                if d[q] != RESTRAINED {
-                    y[d[q] as usize] -= f[q];
+    /// The Lanczos operator `y = W^-1 G W^-T x` with `G = -Kg`, in one pass over the members
+    /// between the two static half solves: per member the interior rows of `W^-T x`, the
+    /// element-by-element `G` product along its chain and the interior rows of `W^-1` (each member's
+    /// interior rows of `G W^-T x` come from its own sub-elements only).
+    fn apply(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], scratch: &mut Scratch) {
+        let Scratch { ends: ve, nodes, forces, interior } = scratch;
+        ve.copy_from_slice(&x[..self.n_end]);
+        self.frame.factor.half_solve_transpose(ve);
+        let m = self.interior_len();
+        let (ye, ym) = y.split_at_mut(self.n_end);
+        ye.iter_mut().for_each(|v| *v = 0.0);
+        for mem in &self.members {
+            let u = gather(ve, &mem.ends);
+            // node displacements of W^-T x along the chain: end i, interior nodes, end j
+            let n_nodes = 6 * if mem.chain.is_some() { self.parts + 1 } else { 2 };
+            let (disp, g) = (&mut nodes[..n_nodes], &mut forces[..n_nodes]);
+            disp[..6].copy_from_slice(&u[..6]);
+            disp[n_nodes - 6..].copy_from_slice(&u[6..]);
+            if let Some(ch) = &mem.chain {
+                let xm = &x[ch.first..ch.first + m];
+                self.interior_of_w_inv_t(ch, &u, xm, interior, &mut disp[6..6 + m]);
+            }
+            chain_g_product(&mem.sub, mem.axial, torsion, disp, g);
+            for q in 0..6 {
+                if mem.ends[q] != RESTRAINED {
+                    ye[mem.ends[q] as usize] += g[q];
+                }
+                if mem.ends[6 + q] != RESTRAINED {
+                    ye[mem.ends[6 + q] as usize] += g[n_nodes - 6 + q];
                 }
             }
+            if let Some(ch) = &mem.chain {
+                let out = &mut ym[ch.first - self.n_end..ch.first - self.n_end + m];
+                self.condense_interior(ch, &mem.ends, &g[6..6 + m], ye, interior, out);
+            }
+        }
+        self.frame.factor.half_solve(ye);
+    }
+}
+
+/// Work vectors of [`Subdivided::apply`], allocated once per analysis.
+struct Scratch {
+    /// End DOFs.
+    ends: Vec<f64>,
+    /// Node displacements along one chain.
+    nodes: Vec<f64>,
+    /// Node forces along one chain.
+    forces: Vec<f64>,
+    /// One chain's interior DOFs.
+    interior: Vec<f64>,
+}
+
+impl Scratch {
+    fn new(sub: &Subdivided) -> Self {
+        let chain = 6 * (sub.parts + 1);
+        Scratch {
+            ends: vec![0.0; sub.n_end],
+            nodes: vec![0.0; chain],
+            forces: vec![0.0; chain],
+            interior: vec![0.0; sub.interior_len()],
+        }
+    }
+}
+
+/// A member's end values of `v` (0 for restrained DOFs).
+fn gather(v: &[f64], ends: &[u32; 12]) -> [f64; 12] {
+    std::array::from_fn(|q| if ends[q] == RESTRAINED { 0.0 } else { v[ends[q] as usize] })
+}
+
+/// `G = -Kg` applied along a chain of identical sub-elements `sub` (all with the member's axes):
+/// `disp` are the global displacements of its nodes (6 per node: end i, interior nodes, end j),
+/// `forces` (same length) receives the global nodal forces. Each node is rotated to local axes and
+/// back once, not once per sub-element.
+fn chain_g_product(sub: &Element, axial: f64, torsion: KgTorsion, disp: &mut [f64], forces: &mut [f64]) {
+    let [ax, ay, az] = sub.axes;
+    for v in disp.chunks_exact_mut(3) {
+        let g = [v[0], v[1], v[2]];
+        v[0] = ax[0] * g[0] + ax[1] * g[1] + ax[2] * g[2];
+        v[1] = ay[0] * g[0] + ay[1] * g[1] + ay[2] * g[2];
+        v[2] = az[0] * g[0] + az[1] * g[1] + az[2] * g[2];
+    }
+    forces.iter_mut().for_each(|f| *f = 0.0);
+    for t in 0..disp.len() / 6 - 1 {
+        let d: &[f64; 12] = disp[6 * t..6 * t + 12].try_into().expect("12 entries");
+        let f = sub.local_geometric_product(axial, torsion, d);
+        forces[6 * t..6 * t + 12].iter_mut().zip(&f).for_each(|(a, b)| *a -= b);
+    }
+    for v in forces.chunks_exact_mut(3) {
+        let l = [v[0], v[1], v[2]];
+        for c in 0..3 {
+            v[c] = ax[c] * l[0] + ay[c] * l[1] + az[c] * l[2];
         }
     }
 }
@@ -276,6 +385,13 @@ fn mat_t_vec_into(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
     }
 }
 
+/// `y -= M x` for a row-major `m x m` matrix.
+fn mat_vec_sub(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
+    for (yi, row) in y.iter_mut().zip(mat.chunks_exact(m)) {
+        *yi -= row.iter().zip(x).map(|(a, b)| a * b).sum::<f64>();
+    }
+}
+
 fn mat_vec_fixed<const M: usize>(mat: &[f64], x: &[f64], y: &mut [f64]) {
     let (x, y): (&[f64; M], &mut [f64; M]) = (x.try_into().expect("M entries"), y.try_into().expect("M entries"));
     for (yi, row) in y.iter_mut().zip(mat.chunks_exact(M)) {
@@ -309,21 +425,13 @@ impl PreparedFrame {
         // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric form)
         let mut start = start_vector(n);
         sub.w_inv(&mut start);
-        let mut v = vec![0.0; n];
-        let mut result = lanczos(
-            start,
-            |x: &[f64], y: &mut [f64]| {
-                v.copy_from_slice(x);
-                sub.w_inv_t(&mut v);
-                sub.g_product(opts.torsion, &v, y);
-                sub.w_inv(y);
-            },
-            opts.modes,
-        );
+        let mut scratch = Scratch::new(&sub);
+        let mut result =
+            lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(opts.torsion, x, y, &mut scratch), opts.modes);
         for x in &mut result.vectors {
             sub.w_inv_t(x);
         }
-        let n_interior = sub.chains.len() * (opts.subdivisions - 1);
+        let n_interior = sub.n_chains * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result
             .vectors
             .iter()

@@ -208,7 +208,13 @@ impl Element {
     /// same terms as [`Element::global_geometric`], applied in local axes (the local geometric
     /// stiffness has 32 to 36 non-zeros, so this is several times cheaper than a dense product).
     pub fn geometric_product(&self, n: f64, torsion: KgTorsion, ug: &[f64; 12]) -> [f64; 12] {
-        let d = self.to_local(ug);
+        self.to_global(&self.local_geometric_product(n, torsion, &self.to_local(ug)))
+    }
+
+    /// `Kg d` in local axes: `d` and the result are local end displacements and forces (the
+    /// product of [`Element::geometric_product`] before its rotations, for callers that rotate
+    /// node by node).
+    pub fn local_geometric_product(&self, n: f64, torsion: KgTorsion, d: &[f64; 12]) -> [f64; 12] {
         let l = self.length;
         let mut f = [0.0; 12];
         for a in 0..2 {
@@ -239,7 +245,7 @@ impl Element {
                 }
             }
         }
-        self.to_global(&f)
+        f
     }
 
     /// Global element displacements (12) to local axes.
