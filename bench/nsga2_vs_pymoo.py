@@ -6,11 +6,15 @@ Usage (from the repository root):
     cargo build --release
     python3 bench/nsga2_vs_pymoo.py [--seeds 1 2 3 4 5] [--population 100] [--generations 100]
                                     [--shellgrid target/release/shellgrid] [--threads N] [--repeat 3]
+                                    [--offspring K] [--pymoo-offspring K]
 
 For each problem (ZDT1, ZDT2, ZDT3 with 30 variables; DTLZ2 with 12 variables and 3 objectives) and seed it
 runs pymoo's NSGA2 with its defaults (SBX eta 15 prob 0.9, PM eta 20, binary tournament, duplicate
 elimination) for `generations` generations of `population` (pymoo's n_gen counts the initial population,
-as shellgrid's --generations does), and shellgrid with the same numbers. Hypervolume of each final front
+as shellgrid's --generations does), and shellgrid with the same numbers. `--offspring K` (shellgrid) and
+`--pymoo-offspring K` (pymoo's `n_offsprings`) make K children per generation instead of `population`; each
+side then runs 1 + (population x generations - population) / K generations, so both spend the same
+population x generations evaluations. Hypervolume of each final front
 with the reference point 1.1 per objective (pymoo's HV indicator for pymoo's front; shellgrid's own
 exact value for its front, cross-checked with pymoo's indicator on the pareto.csv of a second, untimed
 run with -o). Times: wall clock and CPU time (the CPU time is the fairer figure on a loaded machine):
@@ -45,12 +49,13 @@ PROBLEMS = {
 }
 
 
-def run_pymoo(name, seed, population, generations, repeat):
+def run_pymoo(name, seed, population, generations, offspring, repeat):
     problem = PROBLEMS[name]()
     walls, cpus, hvs = [], [], set()
     for _ in range(repeat):
         t0, c0 = time.perf_counter(), time.process_time()
-        res = minimize(problem, NSGA2(pop_size=population), ("n_gen", generations), seed=seed, verbose=False)
+        algorithm = NSGA2(pop_size=population, n_offsprings=offspring)
+        res = minimize(problem, algorithm, ("n_gen", generations), seed=seed, verbose=False)
         walls.append(time.perf_counter() - t0)
         cpus.append(time.process_time() - c0)
         hvs.add(HV(ref_point=np.full(problem.n_obj, 1.1))(res.F))
@@ -64,9 +69,9 @@ def children_cpu():
     return r.ru_utime + r.ru_stime
 
 
-def run_shellgrid(exe, name, seed, population, generations, threads, repeat):
+def run_shellgrid(exe, name, seed, population, generations, offspring, threads, repeat):
     cmd = [exe, "optimize", "--benchmark", name, "--seed", str(seed), "--population", str(population),
-           "--generations", str(generations), "--json"]
+           "--generations", str(generations), "--offspring", str(offspring), "--json"]
     if threads:
         cmd += ["--threads", str(threads)]
     walls, cpus, outputs = [], [], set()
@@ -100,23 +105,31 @@ def main():
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--problems", nargs="+", default=list(PROBLEMS))
     ap.add_argument("--repeat", type=int, default=3, help="runs per seed and side; the fastest is timed")
+    ap.add_argument("--offspring", type=int, default=None, help="shellgrid's children per generation")
+    ap.add_argument("--pymoo-offspring", type=int, default=None, help="pymoo's n_offsprings")
     args = ap.parse_args()
+    budget = args.population * args.generations
+    sg_off = args.offspring or args.population
+    py_off = args.pymoo_offspring or args.population
+    sg_gen = 1 + (budget - args.population) // sg_off
+    py_gen = 1 + (budget - args.population) // py_off
 
     header = (f"{'problem':8} {'pymoo HV':>9} {'sg HV':>9} {'HV ratio':>8} {'pymoo wall':>10} {'sg wall':>8} "
               f"{'wall x':>7} {'pymoo CPU':>9} {'sg CPU':>8} {'CPU x':>6}")
-    print(f"NSGA-II, population {args.population} x {args.generations} generations, seeds {args.seeds}, "
-          f"reference point 1.1; means over seeds; times in seconds (shellgrid: whole process)")
+    print(f"NSGA-II, population {args.population}, {budget} evaluations (pymoo: {py_gen} generations of {py_off} "
+          f"children; shellgrid: {sg_gen} of {sg_off}), seeds {args.seeds}, reference point 1.1; means over seeds; "
+          f"times in seconds, fastest of {args.repeat} per seed (shellgrid: whole process)")
     print(header)
     print("-" * len(header))
     details = []
     for name in args.problems:
         p_hv, p_wall, p_cpu, s_hv, s_wall, s_cpu = [], [], [], [], [], []
         for seed in args.seeds:
-            hv, wall, cpu = run_pymoo(name, seed, args.population, args.generations, args.repeat)
+            hv, wall, cpu = run_pymoo(name, seed, args.population, py_gen, py_off, args.repeat)
             p_hv.append(hv)
             p_wall.append(wall)
             p_cpu.append(cpu)
-            hv, wall, cpu = run_shellgrid(args.shellgrid, name, seed, args.population, args.generations,
+            hv, wall, cpu = run_shellgrid(args.shellgrid, name, seed, args.population, sg_gen, sg_off,
                                           args.threads, args.repeat)
             s_hv.append(hv)
             s_wall.append(wall)

@@ -1148,16 +1148,17 @@ typedef struct SgOptimizeParams {
    */
   uint32_t struct_size;
   /**
-   * Padding, 0. (Worker threads follow rayon's global pool, `RAYON_NUM_THREADS`; the result does
-   * not depend on their number.)
+   * Children per generation (0 = the population size, the default). (Worker threads follow
+   * rayon's global pool, `RAYON_NUM_THREADS`; the result does not depend on their number.)
    */
-  uint32_t reserved;
+  uint32_t offspring;
   /**
    * Population size (>= 2). Default 100.
    */
   uint64_t population;
   /**
-   * Generations, the initial population counting as the first. Default 100.
+   * Generations, the initial population counting as the first (at most population +
+   * (generations - 1) x offspring evaluations). Default 100.
    */
   uint64_t generations;
   /**

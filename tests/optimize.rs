@@ -406,6 +406,7 @@ fn bad_input_is_a_typed_error() {
         OptimizeOptions { population: 0, ..Default::default() },
         OptimizeOptions { population: 1, ..Default::default() },
         OptimizeOptions { generations: 0, ..Default::default() },
+        OptimizeOptions { offspring: Some(0), ..Default::default() },
         OptimizeOptions { max_evaluations: Some(0), ..Default::default() },
         OptimizeOptions { crossover_probability: 1.5, ..Default::default() },
         OptimizeOptions { mutation_probability: Some(-0.1), ..Default::default() },
@@ -431,6 +432,31 @@ fn odd_population_makes_that_many_children_per_generation() {
     for g in 0..9 {
         assert_eq!(result.history.records.iter().filter(|r| r.generation == g).count(), 7);
     }
+}
+
+#[test]
+fn offspring_sets_the_children_per_generation_and_resume_still_replays_exactly() {
+    let zdt = Zdt::new(ZdtVariant::Zdt3, 12).unwrap();
+    let opts = OptimizeOptions { population: 20, generations: 15, offspring: Some(6), ..small(3) };
+    let full = optimize(&zdt, &opts, go).unwrap();
+    assert_eq!(full.evaluations(), 20 + 14 * 6);
+    assert_eq!(full.population.len(), 20);
+    assert_eq!(full.history.records.iter().filter(|r| r.generation == 0).count(), 20);
+    for g in 1..15 {
+        assert_eq!(full.history.records.iter().filter(|r| r.generation == g).count(), 6, "generation {g}");
+    }
+    // the same run on two threads, and resumed from its first 7 generations
+    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    assert_same_run(&full, &two.install(|| optimize(&zdt, &opts, go).unwrap()));
+    let part = optimize(&zdt, &OptimizeOptions { generations: 7, ..opts.clone() }, go).unwrap();
+    assert_same_run(&full, &resume(&zdt, &opts, &part.history, go).unwrap());
+    // a history written with another offspring count is not this run's
+    let other = OptimizeOptions { offspring: Some(5), ..opts.clone() };
+    assert!(matches!(resume(&zdt, &other, &part.history, go), Err(Error::ResumeMismatch { .. })));
+    // the default is the population size
+    let default = optimize(&zdt, &OptimizeOptions { offspring: None, ..opts.clone() }, go).unwrap();
+    let explicit = optimize(&zdt, &OptimizeOptions { offspring: Some(20), ..opts }, go).unwrap();
+    assert_same_run(&default, &explicit);
 }
 
 #[test]
@@ -551,6 +577,34 @@ fn mean_hypervolume_matches_pymoo_at_the_same_budget() {
         .sum::<f64>()
         / 5.0;
     assert!(mean >= 0.84873 * 0.99, "rank tournament: mean HV {mean}");
+}
+
+/// With 20 children per generation (a smaller generation gap) and the same 10,000 evaluations, the
+/// 5-seed mean hypervolume is above pymoo's generational default on all four problems; seeds 1-5 are the
+/// issue's, the setting was chosen on seeds 101-300 (`BENCHMARKS.md`).
+#[test]
+#[cfg_attr(debug_assertions, ignore = "the pymoo bar runs in release mode: cargo test --release --test optimize")]
+fn twenty_children_per_generation_beat_pymoos_default_at_the_same_budget() {
+    for (name, pymoo) in PYMOO_MEAN_HV {
+        let problem = benchmark(name).unwrap();
+        let n_obj = problem.objective_names().len();
+        let hv: Vec<f64> = (1..=5)
+            .map(|seed| {
+                let opts = OptimizeOptions {
+                    seed,
+                    offspring: Some(20),
+                    generations: 1 + (10_000 - 100) / 20,
+                    reference_point: Some(vec![1.1; n_obj]),
+                    ..Default::default()
+                };
+                let result = optimize(problem.as_ref(), &opts, go).unwrap();
+                assert_eq!(result.evaluations(), 10_000);
+                result.final_hypervolume().unwrap()
+            })
+            .collect();
+        let mean = hv.iter().sum::<f64>() / 5.0;
+        assert!(mean > pymoo, "{name}: mean HV {mean} ({hv:?}) not above pymoo's {pymoo}");
+    }
 }
 
 // ---- CLI --------------------------------------------------------------------------------------------

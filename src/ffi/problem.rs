@@ -340,12 +340,13 @@ pub unsafe extern "C" fn sg_problem_decode(
 pub struct SgOptimizeParams {
     /// Set to `sizeof(SgOptimizeParams)`.
     pub struct_size: u32,
-    /// Padding, 0. (Worker threads follow rayon's global pool, `RAYON_NUM_THREADS`; the result does
-    /// not depend on their number.)
-    pub reserved: u32,
+    /// Children per generation (0 = the population size, the default). (Worker threads follow
+    /// rayon's global pool, `RAYON_NUM_THREADS`; the result does not depend on their number.)
+    pub offspring: u32,
     /// Population size (>= 2). Default 100.
     pub population: u64,
-    /// Generations, the initial population counting as the first. Default 100.
+    /// Generations, the initial population counting as the first (at most population +
+    /// (generations - 1) x offspring evaluations). Default 100.
     pub generations: u64,
     /// Stop after this many evaluations (0 = no limit).
     pub max_evaluations: u64,
@@ -361,7 +362,7 @@ pub extern "C" fn sg_optimize_params_default() -> SgOptimizeParams {
     let d = OptimizeOptions::default();
     SgOptimizeParams {
         struct_size: std::mem::size_of::<SgOptimizeParams>() as u32,
-        reserved: 0,
+        offspring: 0,
         population: d.population as u64,
         generations: d.generations as u64,
         max_evaluations: 0,
@@ -390,6 +391,7 @@ pub unsafe extern "C" fn sg_optimize(
         let opts = OptimizeOptions {
             population: params.population as usize,
             generations: params.generations as usize,
+            offspring: (params.offspring > 0).then_some(params.offspring as usize),
             max_evaluations: (params.max_evaluations > 0).then_some(params.max_evaluations as usize),
             time_limit_s: (params.time_limit_s > 0.0).then_some(params.time_limit_s),
             seed: params.seed,

@@ -84,24 +84,55 @@ fn efficient_sort<O: AsRef<[f64]>>(objectives: &[O], mut members: Vec<usize>) ->
             .unwrap_or(Ordering::Equal)
             .then(a.cmp(&b))
     });
+    let m = members.first().map_or(0, |&i| f(i).len());
+    // the objectives in sorted order, contiguous: the dominance checks below read them linearly
+    let sorted: Vec<f64> = members.iter().flat_map(|&i| f(i).iter().copied()).collect();
+    let point = |p: usize| &sorted[m * p..m * (p + 1)];
     let mut fronts: Vec<Vec<usize>> = Vec::new();
-    for p in members {
-        // q precedes p lexicographically, so q dominates p iff q <= p componentwise and q != p. With two
-        // objectives a front's last member has its smallest f2, so it alone decides.
-        let dominated_by = |front: &Vec<usize>| {
-            if f(p).len() == 2 {
-                let q = f(front[front.len() - 1]);
-                q[1] < f(p)[1] || (q[1] == f(p)[1] && q[0] < f(p)[0])
-            } else {
-                front.iter().rev().any(|&q| f(q).iter().zip(f(p)).all(|(a, b)| a <= b) && f(q) != f(p))
-            }
-        };
-        let k = fronts.partition_point(dominated_by);
-        if k == fronts.len() {
-            fronts.push(vec![p]);
-        } else {
+    // with three objectives, per front the staircase of its members' (f2, f3) that no other member
+    // weakly dominates in those two, f2 ascending (so f3 descending): it answers "does a member
+    // dominate p" by one binary search instead of a scan of the front
+    let mut stairs: Vec<Vec<(f64, f64)>> = Vec::new();
+    for p in 0..members.len() {
+        let x = point(p);
+        // an exact copy of the previous design is dominated by the same designs: same front
+        if p > 0 && point(p - 1) == x {
+            let k = fronts.iter().position(|f| f.last() == Some(&(p - 1))).expect("p - 1 has a front");
             fronts[k].push(p);
+            continue;
         }
+        // q precedes p lexicographically, so q[0] <= p[0] and (p differing from every earlier design
+        // but its copies, handled above) q dominates p iff q <= p in the other objectives. With two
+        // objectives a front's last member has its smallest f2, so it alone decides.
+        let k = match m {
+            2 => fronts.partition_point(|front| {
+                let q = point(front[front.len() - 1]);
+                q[1] < x[1] || (q[1] == x[1] && q[0] < x[0])
+            }),
+            3 => stairs.partition_point(|stair| {
+                let below = stair.partition_point(|s| s.0 <= x[1]);
+                below > 0 && stair[below - 1].1 <= x[2]
+            }),
+            _ => fronts.partition_point(|front| {
+                front.iter().rev().any(|&q| point(q)[1..].iter().zip(&x[1..]).all(|(a, b)| a <= b))
+            }),
+        };
+        if k == fronts.len() {
+            fronts.push(Vec::new());
+            stairs.push(Vec::new());
+        }
+        fronts[k].push(p);
+        if m == 3 {
+            // p is not dominated within front k, so no step weakly dominates (f2, f3); drop the
+            // steps it weakly dominates (f2 >= p2 and f3 >= p3: a run starting where f2 >= p2)
+            let stair = &mut stairs[k];
+            let at = stair.partition_point(|s| s.0 < x[1]);
+            let end = at + stair[at..].iter().take_while(|s| s.1 >= x[2]).count();
+            stair.splice(at..end, [(x[1], x[2])]);
+        }
+    }
+    for front in &mut fronts {
+        front.iter_mut().for_each(|p| *p = members[*p]);
     }
     fronts
 }
@@ -121,18 +152,19 @@ pub fn crowding_distance<O: AsRef<[f64]>>(objectives: &[O], front: &[usize]) -> 
         return vec![f64::INFINITY; n];
     }
     let m = objectives[front[0]].as_ref().len();
-    let mut order: Vec<usize> = (0..n).collect();
+    let mut order: Vec<(f64, usize)> = Vec::with_capacity(n);
     for k in 0..m {
-        let value = |p: usize| objectives[front[p]].as_ref()[k];
-        order.sort_by(|&a, &b| value(a).total_cmp(&value(b)).then(a.cmp(&b)));
-        let range = value(order[n - 1]) - value(order[0]);
+        order.clear();
+        order.extend(front.iter().enumerate().map(|(p, &i)| (objectives[i].as_ref()[k], p)));
+        order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let range = order[n - 1].0 - order[0].0;
         if range <= 0.0 || !range.is_finite() {
             continue;
         }
-        distance[order[0]] = f64::INFINITY;
-        distance[order[n - 1]] = f64::INFINITY;
+        distance[order[0].1] = f64::INFINITY;
+        distance[order[n - 1].1] = f64::INFINITY;
         for w in 1..n - 1 {
-            distance[order[w]] += (value(order[w + 1]) - value(order[w - 1])) / range;
+            distance[order[w].1] += (order[w + 1].0 - order[w - 1].0) / range;
         }
     }
     distance
@@ -248,8 +280,8 @@ mod tests {
         // Reference: a design's front is 1 + the highest front of any design that dominates it.
         let mut rng = crate::optimize::rng::Rng::from_seed(4);
         for m in [2usize, 3, 4] {
-            for _ in 0..30 {
-                let n = 1 + rng.below(60);
+            for _ in 0..100 {
+                let n = 1 + rng.below(80);
                 let pts: Vec<Vec<f64>> = (0..n).map(|_| (0..m).map(|_| rng.below(6) as f64).collect()).collect();
                 let cv: Vec<f64> =
                     (0..n).map(|_| if rng.uniform() < 0.2 { rng.below(3) as f64 } else { 0.0 }).collect();

@@ -28,8 +28,7 @@ pub(crate) fn key(x: &[f64]) -> Vec<u64> {
     x.iter().map(|v| v.to_bits()).collect()
 }
 
-/// A fast non-cryptographic hasher for gene keys (multiply–xorshift per 8 bytes; the set is only used for
-/// membership, never iterated, so its order cannot leak into results).
+/// A fast non-cryptographic hasher (multiply–xorshift per word) for design fingerprints.
 #[derive(Default)]
 struct KeyHasher(u64);
 
@@ -50,9 +49,29 @@ impl Hasher for KeyHasher {
     }
 }
 
-/// An empty set of gene keys with room for `capacity` keys.
-fn key_set(capacity: usize) -> HashSet<Vec<u64>, BuildHasherDefault<KeyHasher>> {
-    HashSet::with_capacity_and_hasher(capacity, BuildHasherDefault::default())
+/// 64-bit fingerprint of a design's bit pattern.
+fn fingerprint(x: &[f64]) -> u64 {
+    let mut h = KeyHasher::default();
+    x.iter().for_each(|v| h.write_u64(v.to_bits()));
+    h.finish()
+}
+
+/// Exact duplicate detection among designs: a set of fingerprints (no allocation per design), and
+/// an exact bitwise comparison against the designs themselves when a fingerprint is seen again.
+/// The set is only used for membership, never iterated, so its order cannot leak into results.
+struct DesignSet(HashSet<u64, BuildHasherDefault<KeyHasher>>);
+
+impl DesignSet {
+    fn with_capacity(capacity: usize) -> Self {
+        DesignSet(HashSet::with_capacity_and_hasher(capacity, BuildHasherDefault::default()))
+    }
+
+    /// Records `x` and returns true unless a design with its bit pattern is among `known` (the
+    /// designs recorded so far, in any order).
+    fn insert_new<'a>(&mut self, x: &[f64], known: impl IntoIterator<Item = &'a [f64]>) -> bool {
+        let same = |y: &[f64]| y.len() == x.len() && y.iter().zip(x).all(|(a, b)| a.to_bits() == b.to_bits());
+        self.0.insert(fingerprint(x)) || !known.into_iter().any(same)
+    }
 }
 
 /// Draws one uniform design: continuous genes uniformly in their bounds, stepped genes uniformly among
@@ -72,8 +91,8 @@ fn random_design(genes: &[GeneSpec], rng: &mut Rng) -> Vec<f64> {
 
 /// The initial population: `n` unique uniform designs (fewer if the gene space is smaller).
 pub(crate) fn sample_initial(genes: &[GeneSpec], n: usize, rng: &mut Rng) -> Vec<Vec<f64>> {
-    let mut seen = key_set(2 * n);
-    let mut out = Vec::with_capacity(n);
+    let mut seen = DesignSet::with_capacity(2 * n);
+    let mut out: Vec<Vec<f64>> = Vec::with_capacity(n);
     for _ in 0..MAX_MATING_ROUNDS {
         let need = n - out.len();
         if need == 0 {
@@ -81,7 +100,7 @@ pub(crate) fn sample_initial(genes: &[GeneSpec], n: usize, rng: &mut Rng) -> Vec
         }
         for _ in 0..need {
             let x = random_design(genes, rng);
-            if seen.insert(key(&x)) {
+            if seen.insert_new(&x, out.iter().map(|y| y.as_slice())) {
                 out.push(x);
             }
         }
@@ -109,21 +128,24 @@ pub(crate) fn make_offspring(
             crowding: m.crowding,
         })
         .collect();
-    let mut seen = key_set(population.len() + 2 * n);
-    seen.extend(population.iter().map(|m| key(&history.records[m.record].genes)));
-    let mut out = Vec::with_capacity(n);
+    let parents: Vec<&[f64]> = population.iter().map(|m| history.records[m.record].genes.as_slice()).collect();
+    let mut seen = DesignSet::with_capacity(population.len() + 2 * n);
+    for (i, &x) in parents.iter().enumerate() {
+        seen.insert_new(x, parents[..i].iter().copied());
+    }
+    let mut out: Vec<Vec<f64>> = Vec::with_capacity(n);
     for _ in 0..MAX_MATING_ROUNDS {
         let need = n - out.len();
         if need == 0 {
             break;
         }
         for (a, b) in select_parents(&contestants, need.div_ceil(2), rule, rng) {
-            let (pa, pb) = (&history.records[population[a].record].genes, &history.records[population[b].record].genes);
-            let (c1, c2) = sbx(genes, pa, pb, variation, rng);
+            let (c1, c2) = sbx(genes, parents[a], parents[b], variation, rng);
             for mut child in [c1, c2] {
                 polynomial_mutation(genes, &mut child, variation, rng);
                 quantise_genes(genes, &mut child);
-                if out.len() < n && seen.insert(key(&child)) {
+                let known = parents.iter().copied().chain(out.iter().map(|y| y.as_slice()));
+                if out.len() < n && seen.insert_new(&child, known) {
                     out.push(child);
                 }
             }

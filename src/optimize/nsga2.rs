@@ -4,7 +4,7 @@
 //! One generation: binary tournaments pick parents from the population, SBX and polynomial mutation make
 //! children, children are quantised to the gene steps, children equal to a population member or to an
 //! earlier child are discarded and mating repeats (at most 100 rounds, pymoo's `n_max_iterations`) until the
-//! offspring count is reached; the children are evaluated in one parallel batch; the next population is the
+//! offspring count ([`OptimizeOptions::offspring`], by default the population size) is reached; the children are evaluated in one parallel batch; the next population is the
 //! best `population` of parents + children by constrained non-domination rank; the front that does not
 //! fit whole is thinned by crowding distance, computed once or (option [`crate::optimize::Truncation`])
 //! recomputed after each removal; ties by position, so survival is deterministic.
@@ -111,7 +111,8 @@ where
         let candidates = if g == 0 {
             sample_initial(genes, opts.population, &mut rng)
         } else {
-            make_offspring(genes, &history, &population, opts.population, &variation, opts.tournament, &mut rng)
+            let n = opts.offspring_per_generation();
+            make_offspring(genes, &history, &population, n, &variation, opts.tournament, &mut rng)
         };
         if candidates.is_empty() {
             stop_reason = StopReason::Exhausted;

@@ -13,9 +13,20 @@ pub struct OptimizeOptions {
     /// Population size (>= 2). Odd sizes are allowed: each generation makes `population` children, the
     /// second child of the last mating is dropped when needed (as pymoo).
     pub population: usize,
-    /// Number of generations, counting the initial population as the first (pymoo's `n_gen`), so an
-    /// unconstrained run makes at most `population * generations` evaluations. >= 1.
+    /// Number of generations, counting the initial population as the first (pymoo's `n_gen`), so a
+    /// run makes at most `population + (generations - 1) * offspring` evaluations
+    /// (`population * generations` with the default offspring count). >= 1.
     pub generations: usize,
+    /// Children made per generation (>= 1); `None` = `population`, the generational NSGA-II of
+    /// Deb et al. and pymoo's default `n_offsprings`. Fewer children per generation mean more
+    /// survival selections for the same evaluations: a smaller generation gap, towards the
+    /// steady-state NSGA-II of Durillo, Nebro, Luna & Alba (*On the effect of the steady-state
+    /// selection scheme in multi-objective genetic algorithms*, EMO 2009). Measured at 10,000
+    /// evaluations (`BENCHMARKS.md`): 20 children per generation of 100 raise the final hypervolume
+    /// on ZDT1-3 and DTLZ2 by 0.6-5 %, as much as pymoo gains with the same `n_offsprings`; on the
+    /// case study the effect is within seed noise and the smaller batches keep a second thread
+    /// less busy, so the default stays generational.
+    pub offspring: Option<usize>,
     /// Stop after this many evaluations (the last generation is cut short to fit); `None` = no limit.
     pub max_evaluations: Option<usize>,
     /// Stop before starting a generation (after the initial one, which always runs) once this many seconds
@@ -52,6 +63,7 @@ impl Default for OptimizeOptions {
         OptimizeOptions {
             population: 100,
             generations: 100,
+            offspring: None,
             max_evaluations: None,
             time_limit_s: None,
             seed: 1,
@@ -70,7 +82,7 @@ impl Default for OptimizeOptions {
 
 impl OptimizeOptions {
     /// Checks every setting for a problem with `n_objectives` objectives. Errors:
-    /// [`Error::InvalidArgument`] naming the field (population < 2, generations 0, max_evaluations 0,
+    /// [`Error::InvalidArgument`] naming the field (population < 2, generations 0, offspring 0, max_evaluations 0,
     /// a probability outside [0, 1], a negative distribution index, a reference point of the wrong length),
     /// [`Error::NonFinite`] for NaN settings.
     pub fn validate(&self, n_objectives: usize) -> Result<()> {
@@ -82,6 +94,12 @@ impl OptimizeOptions {
         }
         if self.generations == 0 {
             return Err(Error::invalid("generations", "must be >= 1 (1 = evaluate the initial population only)"));
+        }
+        if self.offspring == Some(0) {
+            return Err(Error::invalid(
+                "offspring",
+                "must be >= 1 child per generation, or unset for the population size",
+            ));
         }
         if self.max_evaluations == Some(0) {
             return Err(Error::invalid("max_evaluations", "must be >= 1, or unset for no limit"));
@@ -124,6 +142,11 @@ impl OptimizeOptions {
             }
         }
         Ok(())
+    }
+
+    /// Children per generation.
+    pub(crate) fn offspring_per_generation(&self) -> usize {
+        self.offspring.unwrap_or(self.population)
     }
 
     /// The variation-operator settings for a problem with `n_genes` genes.

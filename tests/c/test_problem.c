@@ -127,7 +127,7 @@ int main(void) {
 
     /* Optimiser: 8 x 5, stopped by the callback after the third generation. */
     SgOptimizeParams op = sg_optimize_params_default();
-    CHECK(op.population == 100 && op.generations == 100 && op.seed == 1);
+    CHECK(op.population == 100 && op.generations == 100 && op.seed == 1 && op.offspring == 0);
     op.population = 8;
     op.generations = 5;
     SgFront *f = NULL;
@@ -150,6 +150,15 @@ int main(void) {
     CHECK_STATUS(sg_front_values(f, 1, 9, NULL, 0, &n_values), SG_ERR_INVALID_ARGUMENT);
     double one;
     CHECK_STATUS(sg_front_values(f, 1, SG_VALUES_OBJECTIVES, &one, 1, &n_values), SG_ERR_BUFFER_TOO_SMALL);
+    sg_front_free(f);
+
+    /* 3 children per generation: 8 + 2 x 3 evaluations in 3 generations. */
+    op.offspring = 3;
+    op.generations = 3;
+    f = NULL;
+    CHECK_STATUS(sg_optimize(p, &op, NULL, NULL, &f), SG_OK);
+    CHECK_STATUS(sg_front_info(f, &fi), SG_OK);
+    CHECK(fi.n_history == 14 && fi.n_generations == 3);
     sg_front_free(f);
 
     op.population = 0;

@@ -307,11 +307,13 @@ namespace ShellGrid
             return new Front(front);
         }
 
-        /// <summary>Optimize with the default parameters changed by the arguments (0 = no limit).</summary>
+        /// <summary>Optimize with the default parameters changed by the arguments (0 = no limit; offspring 0 = the
+        /// population size).</summary>
         public Front Optimize(long population, long generations, long seed = 1, long maxEvaluations = 0,
-            double timeLimitSeconds = 0, Func<long, long, double, bool> progress = null)
+            double timeLimitSeconds = 0, Func<long, long, double, bool> progress = null, long offspring = 0)
         {
-            if (population < 0 || generations < 0 || seed < 0 || maxEvaluations < 0)
+            if (population < 0 || generations < 0 || seed < 0 || maxEvaluations < 0 || offspring < 0
+                || offspring > uint.MaxValue)
             {
                 throw new ArgumentOutOfRangeException("population", "counts and the seed must be >= 0");
             }
@@ -321,6 +323,7 @@ namespace ShellGrid
             p.seed = (ulong)seed;
             p.max_evaluations = (ulong)maxEvaluations;
             p.time_limit_s = timeLimitSeconds;
+            p.offspring = (uint)offspring;
             return Optimize(p, progress);
         }
 

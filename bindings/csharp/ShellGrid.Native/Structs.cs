@@ -84,11 +84,11 @@ namespace ShellGrid.Native
     {
         /// <summary>Set to `sizeof(SgOptimizeParams)`.</summary>
         public uint struct_size;
-        /// <summary>Padding, 0. (Worker threads follow rayon's global pool, `RAYON_NUM_THREADS`; the result does not depend on their number.)</summary>
-        public uint reserved;
+        /// <summary>Children per generation (0 = the population size, the default). (Worker threads follow rayon's global pool, `RAYON_NUM_THREADS`; the result does not depend on their number.)</summary>
+        public uint offspring;
         /// <summary>Population size (&gt;= 2). Default 100.</summary>
         public ulong population;
-        /// <summary>Generations, the initial population counting as the first. Default 100.</summary>
+        /// <summary>Generations, the initial population counting as the first (at most population + (generations - 1) x offspring evaluations). Default 100.</summary>
         public ulong generations;
         /// <summary>Stop after this many evaluations (0 = no limit).</summary>
         public ulong max_evaluations;

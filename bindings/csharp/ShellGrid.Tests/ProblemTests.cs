@@ -253,6 +253,11 @@ namespace ShellGrid.Tests
                         Check.True(SameBits(genes, same.FrontGenes), "same seed, same front");
                     }
                 }
+                using (Front fewer = p.Optimize(8, 3, 1, offspring: 3))
+                {
+                    Check.Equal(14UL, fewer.Info.n_history, "8 + 2 x 3 evaluations");
+                }
+                Check.Throws<ArgumentOutOfRangeException>(() => p.Optimize(8, 3, offspring: -1), "negative offspring");
                 using (Front stopped = p.Optimize(8, 10, 2, progress: (gen, ev, hv) => ev >= 16))
                 {
                     Check.Equal(16UL, stopped.Info.n_history, "stopped after the second generation");

@@ -49,7 +49,7 @@ class SgOptimizeParams(ctypes.Structure):
 
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
-        ("reserved", ctypes.c_uint32),
+        ("offspring", ctypes.c_uint32),
         ("population", ctypes.c_uint64),
         ("generations", ctypes.c_uint64),
         ("max_evaluations", ctypes.c_uint64),
@@ -277,8 +277,10 @@ class Problem(_native.Handle):
         max_evaluations: int = 0,
         time_limit_s: float = 0.0,
         progress: Optional[Callable[[int, int, float], object]] = None,
+        offspring: int = 0,
     ) -> "Front":
-        """Runs NSGA-II (``sg_optimize``); 0 for ``max_evaluations`` / ``time_limit_s`` means no limit.
+        """Runs NSGA-II (``sg_optimize``); 0 for ``max_evaluations`` / ``time_limit_s`` means no limit, 0 for
+        ``offspring`` (children per generation) the population size.
 
         ``progress(generation, evaluations, hypervolume)`` runs after each generation; a truthy return stops the
         run after that generation (the run so far is returned); an exception inside it stops the run and is
@@ -286,9 +288,11 @@ class Problem(_native.Handle):
         """
         params = _native.checked_default("sg_optimize_params_default", SgOptimizeParams)
         for name, value in (("population", population), ("generations", generations), ("seed", seed),
-                            ("max_evaluations", max_evaluations)):
+                            ("max_evaluations", max_evaluations), ("offspring", offspring)):
             if int(value) < 0:
                 raise ValueError(f"{name} must be >= 0, got {value}")
+            if name == "offspring" and int(value) > 0xFFFF_FFFF:
+                raise ValueError(f"offspring must be < 2**32, got {value}")
             setattr(params, name, int(value))
         params.time_limit_s = float(time_limit_s)
         callback = _Callback(OptimizeProgress, progress)

@@ -344,6 +344,8 @@ def test_optimize_stop_and_exception(case):
     with pytest.raises(Boom):
         case.optimize(population=8, generations=10, seed=2, progress=lambda g, e, hv: (_ for _ in ()).throw(Boom()))
     assert case.optimize(population=8, generations=2, max_evaluations=8).info.n_history <= 16
+    fewer = case.optimize(population=8, generations=3, seed=1, offspring=3)
+    assert fewer.info.n_history == 14 and fewer.history()["generation"].tolist() == [0] * 8 + [1] * 3 + [2] * 3
 
 
 def test_optimize_bad_options(case):
@@ -355,6 +357,8 @@ def test_optimize_bad_options(case):
     assert e.value.name == "SG_ERR_NON_FINITE"
     with pytest.raises(ValueError):
         case.optimize(population=-1)
+    with pytest.raises(ValueError):
+        case.optimize(population=8, offspring=-1)
 
 
 def test_callback_prototypes_match_the_header():

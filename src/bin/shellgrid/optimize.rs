@@ -32,10 +32,14 @@ pub struct Args {
     /// Population size (>= 2) [default: 100].
     #[arg(long)]
     pub population: Option<usize>,
-    /// Generations, the initial population counting as the first (budget = population x generations)
-    /// [default: 100].
+    /// Generations, the initial population counting as the first (budget = population + (generations - 1)
+    /// x offspring) [default: 100].
     #[arg(long)]
     pub generations: Option<usize>,
+    /// Children per generation (>= 1) [default: the population size]; fewer select survivors more often
+    /// for the same evaluations (see BENCHMARKS.md).
+    #[arg(long)]
+    pub offspring: Option<usize>,
     /// Continue the run saved in this directory (its front.json options and history.csv); the result equals
     /// one uninterrupted run. Give a larger --generations to extend it; outputs go to -o (default: DIR).
     #[arg(long, value_name = "DIR")]
@@ -82,6 +86,7 @@ pub fn run(args: Args) -> CliResult {
     let opts = OptimizeOptions {
         population: args.population.unwrap_or(base.population),
         generations: args.generations.unwrap_or(base.generations),
+        offspring: args.offspring.or(base.offspring),
         max_evaluations: args.max_evaluations.or(base.max_evaluations),
         time_limit_s: args.time_limit.or(base.time_limit_s),
         seed: args.seed.unwrap_or(base.seed),
@@ -121,6 +126,7 @@ pub fn run(args: Args) -> CliResult {
             "problem": name,
             "seed": opts.seed,
             "population": opts.population,
+            "offspring": opts.offspring.unwrap_or(opts.population),
             "generations": result.generations.len(),
             "evaluations": result.evaluations(),
             "seconds": result.seconds,
