@@ -23,7 +23,7 @@ pub struct OptimizeOptions {
     /// steady-state NSGA-II of Durillo, Nebro, Luna & Alba (*On the effect of the steady-state
     /// selection scheme in multi-objective genetic algorithms*, EMO 2009). Measured at 10,000
     /// evaluations (`BENCHMARKS.md`): 20 children per generation of 100 raise the final hypervolume
-    /// on ZDT1-3 and DTLZ2 by 0.6-5 %, as much as pymoo gains with the same `n_offsprings`; on the
+    /// on ZDT1-3 and DTLZ2 by 0.7-5 %, as much as pymoo gains with the same `n_offsprings`; on the
     /// case study the effect is within seed noise and the smaller batches keep a second thread
     /// less busy, so the default stays generational.
     pub offspring: Option<usize>,
