@@ -5,7 +5,7 @@
 //! over-estimates the Euler load by about 20 %, two bring it within 0.5 %). Pin-ended bars are
 //! not subdivided (their string stiffness is exact; an interior node would be a mechanism).
 //!
-//! The eigen-solver is Lanczos with full reorthogonalisation on the symmetric operator
+//! The eigen-solver is (block) Lanczos with full reorthogonalisation on the symmetric operator
 //! `W^-1 (-Kg) W^-T`, where `K = W W^T` is the Cholesky-like factorisation of the subdivided
 //! stiffness: its largest positive eigenvalues `mu = 1 / lambda` are the wanted lowest positive
 //! buckling factors, and the mode shapes are `phi = W^-T x` (the spectral transformation of
@@ -13,13 +13,15 @@
 //! shift 0, in the symmetric form that needs no K inner products). Every step applies `W^-T`, an
 //! element-by-element Kg product and `W^-1`; the interior nodes of the subdivided members are
 //! eliminated onto the static analysis's factor (see `Subdivided`), so no second factorisation is
-//! made. Ritz pairs are accepted when the residual bound `beta_m |s_m| <= 1e-5 |mu|`: by the
-//! Kato-Temple inequality the Ritz value's error is at most the residual squared over the gap to
-//! the rest of the spectrum, so the factors are accurate to about 1e-10 |mu| / (relative gap); on
-//! the case study they agree with a 1e-7 acceptance to 2e-11 in 36 instead of 42 steps.
+//! made. The mode shapes are one multi-column `W^-T` solve of the Ritz vectors (themselves one
+//! matrix product of the Lanczos basis). Ritz pairs are accepted when the residual bound
+//! `|B_m s_m| <= 1e-5 |mu|` (`beta_m |s_m|` for a block size of 1): by the Kato-Temple inequality
+//! the Ritz value's error is at most the residual squared over the gap to the rest of the
+//! spectrum, so the factors are accurate to about 1e-10 |mu| / (relative gap); on the case study
+//! they agree with a 1e-7 acceptance to 2e-11, in 6 fewer steps.
 
 use super::assemble::{DofMap, RESTRAINED};
-use super::element::{Element, KgTorsion};
+use super::element::{Element, KgTorsion, Mat12};
 use super::model::FrameModel;
 use super::solve::{CaseResult, PreparedFrame};
 use crate::error::{Error, Result};
@@ -32,6 +34,9 @@ use serde::Serialize;
 /// (`6 (s - 1)` square) is kept dense, so the memory grows with `s^2` per member, and the Euler load
 /// has converged long before.
 pub(crate) const MAX_SUBDIVISIONS: usize = 8;
+
+/// Block size of the Lanczos iteration.
+const BLOCK: usize = 1;
 
 /// Buckling analysis settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -71,7 +76,8 @@ pub struct BucklingResult {
     pub torsion: KgTorsion,
     /// Free DOFs of the subdivided model.
     pub n_dofs: usize,
-    /// Lanczos steps taken (= sparse solves).
+    /// Lanczos vectors generated (= applications of the operator, each a forward and a backward
+    /// sparse triangular solve; a block step of the block Lanczos iteration generates several).
     pub lanczos_steps: usize,
 }
 
@@ -86,6 +92,15 @@ pub struct BucklingResult {
 /// reproduce the homogeneous Euler-Bernoulli solution, so condensing the interior nodes of a chain
 /// gives back the single element (static condensation, McGuire, Gallagher & Ziemian, *Matrix
 /// Structural Analysis*, 2nd ed., sec. 6.3). `L_S` is therefore the static analysis's factor.
+///
+/// Any `L_m` with `K_mm = L_m L_m^T` gives a valid `W` (another one changes the Lanczos operator
+/// by an orthogonal similarity on the interior rows, so neither its eigenvalues nor the mode
+/// shapes `W^-T x`). The chain is handled in the member's local axes, where its stiffness
+/// decouples into four DOF groups (axial `u`, torsion `rx`, bending `v, rz` and bending `w, ry`):
+/// `L_m = R^T P^T L_g` with `R` the interior nodes' rotation to local axes, `P` the permutation to
+/// the groups and `L_g` the block-diagonal Cholesky factor of the permuted local `K_mm`. So the
+/// interior rows of a Lanczos vector are in these group coordinates, each group has its own small
+/// `L^-1` and `E = K_mm^-1 K_me`, and only the end nodes are rotated.
 struct Subdivided<'a> {
     frame: &'a PreparedFrame,
     /// Elements per beam member.
@@ -96,9 +111,15 @@ struct Subdivided<'a> {
     members: Vec<MemberChain>,
     /// Number of chains (beam members when `parts >= 2`).
     n_chains: usize,
-    /// `L_m^-1` then `K_mm^-1` (each `6 (s - 1)` square, row major) of every chain, contiguous.
-    chain_matrices: Vec<f64>,
+    /// Per chain, [`Subdivided::chain_len`] values: for each group of [`GROUPS`], its `L^-1`
+    /// (`g x g` row major, `g` the group's interior DOFs) and then `E = K_mm^-1 K_me` (`g x 2 l`
+    /// row major: columns the group's `l` DOFs at end i, then at end j).
+    chain_data: Vec<f64>,
 }
+
+/// The DOF groups (local DOF indices at a node) that the local stiffness of a beam element keeps
+/// apart: axial, torsion, bending in the x-y plane, bending in the x-z plane.
+const GROUPS: [&[usize]; 4] = [&[0], &[3], &[1, 5], &[2, 4]];
 
 /// One member of the subdivided model.
 struct MemberChain {
@@ -108,25 +129,15 @@ struct MemberChain {
     axial: f64,
     /// Equation numbers of the member's end nodes (`RESTRAINED` for supported DOFs).
     ends: [u32; 12],
-    /// The interior chain of a subdivided beam member.
-    chain: Option<Chain>,
-}
-
-struct Chain {
-    /// Coupling block `B` (rows: the first node of a sub-element, columns: the second), row major.
-    b: [[f64; 6]; 6],
-    /// First interior equation.
-    first: usize,
-    /// Offset of its `L_m^-1` in `Subdivided::chain_matrices` (`K_mm^-1` follows).
-    matrices: usize,
+    /// Index of its interior chain (subdivided beam members only).
+    chain: Option<usize>,
 }
 
 impl<'a> Subdivided<'a> {
     fn new(frame: &'a PreparedFrame, axial: &[f64], parts: usize) -> Result<Self> {
         let n_end = frame.dofs.n_free;
-        let m = 6 * (parts - 1);
         let mut members = Vec::with_capacity(frame.elements.len());
-        let mut chain_matrices = Vec::new();
+        let mut chain_data = Vec::new();
         let mut n_chains = 0;
         for (e, &n_axial) in frame.elements.iter().zip(axial) {
             let ends = frame.dofs.element_dofs(e);
@@ -135,33 +146,20 @@ impl<'a> Subdivided<'a> {
                 continue;
             }
             let sub = Element { length: e.length / parts as f64, ..*e };
-            let k = sub.global_stiffness();
-            // K_mm: block tridiagonal, diagonal C + A, off-diagonal B (node t, node t + 1)
-            let mut kmm = vec![0.0; m * m];
-            for t in 0..parts - 1 {
-                for r in 0..6 {
-                    for c in 0..6 {
-                        kmm[(6 * t + c) * m + 6 * t + r] = k[6 + r][6 + c] + k[r][c];
-                        if t + 1 < parts - 1 {
-                            kmm[(6 * t + 6 + c) * m + 6 * t + r] = k[r][6 + c];
-                            kmm[(6 * t + c) * m + 6 * t + 6 + r] = k[6 + r][c];
-                        }
-                    }
+            let k = sub.local_stiffness();
+            for dofs in GROUPS {
+                if !group_data(&k, dofs, parts, &mut chain_data) {
+                    return Err(Error::SingularFrame {
+                        node: e.nodes[0] as usize,
+                        dof: 0,
+                        reason: "a subdivided member's interior stiffness is not positive definite".into(),
+                    });
                 }
             }
-            let (linv, inv) = chain_factors(kmm, m).ok_or(Error::SingularFrame {
-                node: e.nodes[0] as usize,
-                dof: 0,
-                reason: "a subdivided member's interior stiffness is not positive definite".into(),
-            })?;
-            let b: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| k[r][6 + c]));
-            let chain = Chain { b, first: n_end + n_chains * m, matrices: chain_matrices.len() };
-            chain_matrices.extend(linv);
-            chain_matrices.extend(inv);
-            members.push(MemberChain { sub, axial: n_axial, ends, chain: Some(chain) });
+            members.push(MemberChain { sub, axial: n_axial, ends, chain: Some(n_chains) });
             n_chains += 1;
         }
-        Ok(Subdivided { frame, parts, n_end, members, n_chains, chain_matrices })
+        Ok(Subdivided { frame, parts, n_end, members, n_chains, chain_data })
     }
 
     fn n(&self) -> usize {
@@ -173,231 +171,323 @@ impl<'a> Subdivided<'a> {
         6 * (self.parts - 1)
     }
 
-    /// `(L_m^-1, K_mm^-1)` of a chain.
-    fn chain_factors(&self, ch: &Chain) -> (&[f64], &[f64]) {
-        let mm = self.interior_len().pow(2);
-        self.chain_matrices[ch.matrices..ch.matrices + 2 * mm].split_at(mm)
+    /// Values per chain in `chain_data`.
+    fn chain_len(&self) -> usize {
+        GROUPS.iter().map(|d| group_len(d.len(), self.parts)).sum()
     }
 
-    /// The interior rows of `W^-T x`: `out = L_m^-T x_m - K_mm^-1 K_me u`, with `u` the chain's end
-    /// values of `W^-T x` (already solved) and `x_m` its interior values of `x`. `w` is scratch of
-    /// the interior length.
-    fn interior_of_w_inv_t(&self, ch: &Chain, u: &[f64; 12], xm: &[f64], w: &mut [f64], out: &mut [f64]) {
-        let m = self.interior_len();
-        let (linv, inv) = self.chain_factors(ch);
-        // K_me u: first interior node B^T u_i, last B u_j (the same node when m = 6)
-        w.iter_mut().for_each(|v| *v = 0.0);
-        for r in 0..6 {
-            let (mut wi, mut wj) = (0.0, 0.0);
-            for c in 0..6 {
-                wi += ch.b[c][r] * u[c];
-                wj += ch.b[r][c] * u[6 + c];
-            }
-            w[r] += wi;
-            w[m - 6 + r] += wj;
+    /// A chain's data and its first interior equation.
+    fn chain(&self, c: usize) -> (&[f64], usize) {
+        let len = self.chain_len();
+        (&self.chain_data[c * len..(c + 1) * len], self.n_end + c * self.interior_len())
+    }
+
+    /// `Z = W^-1 Z` in place for the `p` columns of the column-major `n x p` block `z`, the
+    /// interior rows of `z` global node values (6 per interior node, chain by chain), those of the
+    /// result in group coordinates: `z_m <- L_g^-1 P R z_m`, `z_e <- L_S^-1 (z_e - K_em K_mm^-1 z_m)`.
+    fn w_inv(&self, z: &mut [f64], p: usize) {
+        let (n, m, ne) = (self.n(), self.interior_len(), self.n_end);
+        if n == 0 {
+            return;
         }
-        mat_t_vec_into(linv, m, xm, out);
-        mat_vec_sub(inv, m, w, out);
-    }
-
-    /// The interior rows of `W^-1 z`, `out = L_m^-1 z_m`, and the chain's share of its end rows
-    /// before the static solve: `z_e -= K_em K_mm^-1 z_m`. `t` is scratch of the interior length.
-    fn condense_interior(
-        &self,
-        ch: &Chain,
-        ends: &[u32; 12],
-        zm: &[f64],
-        ze: &mut [f64],
-        t: &mut [f64],
-        out: &mut [f64],
-    ) {
-        let m = self.interior_len();
-        let (linv, inv) = self.chain_factors(ch);
-        mat_vec_into(inv, m, zm, t);
-        // K_em t: end i gets B t_first, end j gets B^T t_last
-        for r in 0..6 {
-            let (mut fi, mut fj) = (0.0, 0.0);
-            for c in 0..6 {
-                fi += ch.b[r][c] * t[c];
-                fj += ch.b[c][r] * t[m - 6 + c];
-            }
-            if ends[r] != RESTRAINED {
-                ze[ends[r] as usize] -= fi;
-            }
-            if ends[6 + r] != RESTRAINED {
-                ze[ends[6 + r] as usize] -= fj;
+        let mut copy = vec![0.0; m];
+        for zc in z.chunks_exact_mut(n).take(p) {
+            let (ze, zm) = zc.split_at_mut(ne);
+            for mem in &self.members {
+                let Some(c) = mem.chain else { continue };
+                let (data, first) = self.chain(c);
+                let y = &mut zm[first - ne..first - ne + m];
+                // to local axes (R), then grouped (P)
+                let [ax, ay, az] = mem.sub.axes;
+                let mut x_off = 0;
+                for dofs in GROUPS {
+                    let l = dofs.len();
+                    for r in 0..l * (self.parts - 1) {
+                        let (t, d) = (r / l, dofs[r % l]);
+                        let axis = [ax, ay, az][d % 3];
+                        let v = &y[6 * t + 3 * (d / 3)..6 * t + 3 * (d / 3) + 3];
+                        copy[x_off + r] = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+                    }
+                    x_off += l * (self.parts - 1);
+                }
+                // local end forces K_em K_mm^-1 z_m = E^T z_m, then to global axes
+                let mut f = [0.0; 12];
+                let (mut d_off, mut x_off) = (0, 0);
+                for dofs in GROUPS {
+                    let (l, g) = (dofs.len(), dofs.len() * (self.parts - 1));
+                    let (linv, e) = data[d_off..d_off + group_len(l, self.parts)].split_at(g * g);
+                    let zg = &copy[x_off..x_off + g];
+                    lower_mat_vec(linv, g, zg, &mut y[x_off..x_off + g]);
+                    for (r, &zr) in zg.iter().enumerate() {
+                        for (k, &d) in dofs.iter().enumerate() {
+                            f[d] += e[r * 2 * l + k] * zr;
+                            f[6 + d] += e[r * 2 * l + l + k] * zr;
+                        }
+                    }
+                    d_off += group_len(l, self.parts);
+                    x_off += g;
+                }
+                let f = mem.sub.to_global(&f);
+                for (q, &eq) in mem.ends.iter().enumerate() {
+                    if eq != RESTRAINED {
+                        ze[eq as usize] -= f[q];
+                    }
+                }
             }
         }
-        mat_vec_into(linv, m, zm, out);
+        self.frame.factor.half_solve_block(z, ne, p, n);
     }
 
-    /// `z = W^-1 z` in place: `z_m <- L_m^-1 z_m`, `z_e <- L_S^-1 (z_e - K_em K_mm^-1 z_m)`.
-    fn w_inv(&self, z: &mut [f64]) {
-        let m = self.interior_len();
-        let (ze, zm) = z.split_at_mut(self.n_end);
-        let (mut copy, mut t) = (vec![0.0; m], vec![0.0; m]);
-        for (ch, mem) in self.members.iter().filter_map(|mem| Some((mem.chain.as_ref()?, mem))) {
-            let y = &mut zm[ch.first - self.n_end..ch.first - self.n_end + m];
-            copy.copy_from_slice(y);
-            self.condense_interior(ch, &mem.ends, &copy, ze, &mut t, y);
+    /// `X = W^-T X` in place for the `p` columns of the column-major `n x p` block `x`, the
+    /// interior rows returned as global node displacements (6 per interior node, chain by chain):
+    /// `x_e <- L_S^-T x_e`, `x_m <- L_m^-T x_m - K_mm^-1 K_me x_e`.
+    fn w_inv_t(&self, x: &mut [f64], p: usize) {
+        let (n, m, ne) = (self.n(), self.interior_len(), self.n_end);
+        if n == 0 {
+            return;
         }
-        self.frame.factor.half_solve(ze);
-    }
-
-    /// `x = W^-T x` in place: `x_e <- L_S^-T x_e`, `x_m <- L_m^-T x_m - K_mm^-1 K_me x_e`.
-    fn w_inv_t(&self, x: &mut [f64]) {
-        let m = self.interior_len();
-        let (xe, xm) = x.split_at_mut(self.n_end);
-        self.frame.factor.half_solve_transpose(xe);
-        let (mut copy, mut w) = (vec![0.0; m], vec![0.0; m]);
-        for (ch, mem) in self.members.iter().filter_map(|mem| Some((mem.chain.as_ref()?, mem))) {
-            let u = gather(xe, &mem.ends);
-            let y = &mut xm[ch.first - self.n_end..ch.first - self.n_end + m];
-            copy.copy_from_slice(y);
-            self.interior_of_w_inv_t(ch, &u, &copy, &mut w, y);
+        self.frame.factor.half_solve_transpose_block(x, ne, p, n);
+        let mut disp = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
+        for xc in x.chunks_exact_mut(n).take(p) {
+            let (xe, xm) = xc.split_at_mut(ne);
+            for mem in &self.members {
+                let Some(c) = mem.chain else { continue };
+                let (data, first) = self.chain(c);
+                let u = mem.sub.to_local(&gather(xe, &mem.ends));
+                let nn = self.parts + 1;
+                disp[..6].copy_from_slice(&u[..6]);
+                disp[6 * nn - 6..6 * nn].copy_from_slice(&u[6..]);
+                let y = &mut xm[first - ne..first - ne + m];
+                interior_displacements(data, self.parts, &u, y, &mut disp);
+                for (t, yt) in y.chunks_exact_mut(6).enumerate() {
+                    let d: [f64; 6] = disp[6 * t + 6..6 * t + 12].try_into().expect("6 entries");
+                    let [ax, ay, az] = mem.sub.axes;
+                    for h in 0..2 {
+                        for c in 0..3 {
+                            yt[3 * h + c] = ax[c] * d[3 * h] + ay[c] * d[3 * h + 1] + az[c] * d[3 * h + 2];
+                        }
+                    }
+                }
+            }
         }
     }
 
-    /// The Lanczos operator `y = W^-1 G W^-T x` with `G = -Kg`, in one pass over the members
-    /// between the two static half solves: per member the interior rows of `W^-T x`, the
-    /// element-by-element `G` product along its chain and the interior rows of `W^-1` (each member's
-    /// interior rows of `G W^-T x` come from its own sub-elements only).
-    fn apply(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], scratch: &mut Scratch) {
-        let Scratch { ends: ve, nodes, forces, interior } = scratch;
-        ve.copy_from_slice(&x[..self.n_end]);
-        self.frame.factor.half_solve_transpose(ve);
-        let m = self.interior_len();
-        let (ye, ym) = y.split_at_mut(self.n_end);
-        ye.iter_mut().for_each(|v| *v = 0.0);
+    /// The Lanczos operator `Y = W^-1 G W^-T X` with `G = -Kg` on the `p` columns of the
+    /// column-major `n x p` block `x`, in one pass over the members between two multi-column
+    /// static half solves: per member and column, in the member's local axes, the interior rows of
+    /// `W^-T x`, the element-by-element `G` product along its chain and the interior rows of
+    /// `W^-1` (each member's interior rows of `G W^-T x` come from its own sub-elements only).
+    fn apply(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], p: usize, scratch: &mut Scratch) {
+        let (n, ne) = (self.n(), self.n_end);
+        let ends = &mut scratch.ends[..ne * p];
+        for (ve, xc) in ends.chunks_exact_mut(ne).zip(x.chunks_exact(n)) {
+            ve.copy_from_slice(&xc[..ne]);
+        }
+        self.frame.factor.half_solve_transpose_block(ends, ne, p, ne);
+        let y = &mut y[..n * p];
+        for yc in y.chunks_exact_mut(n) {
+            yc[..ne].iter_mut().for_each(|v| *v = 0.0);
+        }
+        match self.parts {
+            1 => self.member_pass::<1>(torsion, x, y, ends),
+            2 => self.member_pass::<2>(torsion, x, y, ends),
+            3 => self.member_pass::<3>(torsion, x, y, ends),
+            4 => self.member_pass::<4>(torsion, x, y, ends),
+            5 => self.member_pass::<5>(torsion, x, y, ends),
+            6 => self.member_pass::<6>(torsion, x, y, ends),
+            7 => self.member_pass::<7>(torsion, x, y, ends),
+            _ => self.member_pass::<MAX_SUBDIVISIONS>(torsion, x, y, ends),
+        }
+        self.frame.factor.half_solve_block(y, ne, p, n);
+    }
+
+    /// The member pass of [`Subdivided::apply`] for `S = parts` (known at compile time, so the
+    /// group loops unroll): `ends` holds the end rows of `W^-T x` of every column.
+    fn member_pass<const S: usize>(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], ends: &[f64]) {
+        let (n, ne) = (self.n(), self.n_end);
+        let m = 6 * (S - 1);
+        let mut disp = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
+        let mut forces = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
         for mem in &self.members {
-            let u = gather(ve, &mem.ends);
-            // node displacements of W^-T x along the chain: end i, interior nodes, end j
-            let n_nodes = 6 * if mem.chain.is_some() { self.parts + 1 } else { 2 };
-            let (disp, g) = (&mut nodes[..n_nodes], &mut forces[..n_nodes]);
-            disp[..6].copy_from_slice(&u[..6]);
-            disp[n_nodes - 6..].copy_from_slice(&u[6..]);
-            if let Some(ch) = &mem.chain {
-                let xm = &x[ch.first..ch.first + m];
-                self.interior_of_w_inv_t(ch, &u, xm, interior, &mut disp[6..6 + m]);
-            }
-            chain_g_product(&mem.sub, mem.axial, torsion, disp, g);
-            for q in 0..6 {
-                if mem.ends[q] != RESTRAINED {
-                    ye[mem.ends[q] as usize] += g[q];
+            let nn = if mem.chain.is_some() { S + 1 } else { 2 };
+            for ((ve, xc), yc) in ends.chunks_exact(ne).zip(x.chunks_exact(n)).zip(y.chunks_exact_mut(n)) {
+                let (ye, ym) = yc.split_at_mut(ne);
+                let u = mem.sub.to_local(&gather(ve, &mem.ends));
+                disp[..6].copy_from_slice(&u[..6]);
+                disp[6 * nn - 6..6 * nn].copy_from_slice(&u[6..]);
+                let chain = mem.chain.map(|c| self.chain(c));
+                if let Some((data, first)) = chain {
+                    interior_displacements(data, S, &u, &xc[first..first + m], &mut disp);
                 }
-                if mem.ends[6 + q] != RESTRAINED {
-                    ye[mem.ends[6 + q] as usize] += g[n_nodes - 6 + q];
+                forces[..6 * nn].iter_mut().for_each(|f| *f = 0.0);
+                for t in 0..nn - 1 {
+                    let d: &[f64; 12] = disp[6 * t..6 * t + 12].try_into().expect("12 entries");
+                    let f = mem.sub.local_geometric_product(mem.axial, torsion, d);
+                    forces[6 * t..6 * t + 12].iter_mut().zip(&f).for_each(|(a, b)| *a -= b);
                 }
-            }
-            if let Some(ch) = &mem.chain {
-                let out = &mut ym[ch.first - self.n_end..ch.first - self.n_end + m];
-                self.condense_interior(ch, &mem.ends, &g[6..6 + m], ye, interior, out);
+                let mut f = [0.0; 12];
+                f[..6].copy_from_slice(&forces[..6]);
+                f[6..].copy_from_slice(&forces[6 * nn - 6..6 * nn]);
+                if let Some((data, first)) = chain {
+                    // interior rows L^-1 g_m, end forces -= E^T g_m, group by group
+                    let out = &mut ym[first - ne..first - ne + m];
+                    let (mut d_off, mut x_off) = (0, 0);
+                    for dofs in GROUPS {
+                        let (l, g) = (dofs.len(), dofs.len() * (S - 1));
+                        let (linv, e) = data[d_off..d_off + group_len(l, S)].split_at(g * g);
+                        let mut gm = [0.0; 2 * (MAX_SUBDIVISIONS - 1)];
+                        for (r, v) in gm[..g].iter_mut().enumerate() {
+                            *v = forces[6 * (r / l + 1) + dofs[r % l]];
+                        }
+                        lower_mat_vec(linv, g, &gm[..g], &mut out[x_off..x_off + g]);
+                        for (r, &gr) in gm[..g].iter().enumerate() {
+                            for (k, &d) in dofs.iter().enumerate() {
+                                f[d] -= e[r * 2 * l + k] * gr;
+                                f[6 + d] -= e[r * 2 * l + l + k] * gr;
+                            }
+                        }
+                        d_off += group_len(l, S);
+                        x_off += g;
+                    }
+                }
+                let f = mem.sub.to_global(&f);
+                for (q, &eq) in mem.ends.iter().enumerate() {
+                    if eq != RESTRAINED {
+                        ye[eq as usize] += f[q];
+                    }
+                }
             }
         }
-        self.frame.factor.half_solve(ye);
     }
+}
+
+/// Values of one group's data: `L^-1` (`g x g`) and `E` (`g x 2 l`), `g = l (parts - 1)`.
+fn group_len(l: usize, parts: usize) -> usize {
+    let g = l * (parts - 1);
+    g * g + 2 * l * g
+}
+
+/// The local interior displacements of `W^-T x` along a chain, `L^-T x_m - E u` per group, into
+/// `disp` (6 per node: end i, interior nodes, end j; the interior nodes are written). `u` are the
+/// local end displacements, `xm` the chain's interior rows of `x` (group coordinates).
+fn interior_displacements(data: &[f64], parts: usize, u: &[f64; 12], xm: &[f64], disp: &mut [f64]) {
+    let (mut d_off, mut x_off) = (0, 0);
+    for dofs in GROUPS {
+        let (l, g) = (dofs.len(), dofs.len() * (parts - 1));
+        let (linv, e) = data[d_off..d_off + group_len(l, parts)].split_at(g * g);
+        let xg = &xm[x_off..x_off + g];
+        let mut ue = [0.0; 4];
+        for (k, &d) in dofs.iter().enumerate() {
+            ue[k] = u[d];
+            ue[l + k] = u[6 + d];
+        }
+        for r in 0..g {
+            let mut v = 0.0;
+            for c in r..g {
+                v += linv[c * g + r] * xg[c];
+            }
+            for k in 0..2 * l {
+                v -= e[r * 2 * l + k] * ue[k];
+            }
+            disp[6 * (r / l + 1) + dofs[r % l]] = v;
+        }
+        d_off += group_len(l, parts);
+        x_off += g;
+    }
+}
+
+/// `y = L x` for a row-major lower-triangular `g x g` matrix.
+fn lower_mat_vec(lower: &[f64], g: usize, x: &[f64], y: &mut [f64]) {
+    for (r, yr) in y.iter_mut().enumerate().take(g) {
+        *yr = (0..=r).map(|c| lower[r * g + c] * x[c]).sum();
+    }
+}
+
+/// Appends one DOF group's `L^-1` and `E = K_mm^-1 K_me` (see [`Subdivided::chain_data`]) for a
+/// chain of `parts` sub-elements with local stiffness `k`; false when the group's interior
+/// stiffness is not positive definite.
+fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>) -> bool {
+    let l = dofs.len();
+    let g = l * (parts - 1);
+    // interior block: node t is the second node of sub-element t and the first of t + 1
+    let mut a = vec![0.0; g * g];
+    for t in 0..parts - 1 {
+        for (i, &di) in dofs.iter().enumerate() {
+            for (j, &dj) in dofs.iter().enumerate() {
+                a[(l * t + i) * g + l * t + j] = k[6 + di][6 + dj] + k[di][dj];
+                if t + 2 < parts {
+                    a[(l * t + i) * g + l * (t + 1) + j] = k[di][6 + dj];
+                    a[(l * (t + 1) + j) * g + l * t + i] = k[6 + dj][di];
+                }
+            }
+        }
+    }
+    // K_me: the first interior node couples to end i, the last to end j
+    let mut kme = vec![0.0; g * 2 * l];
+    for (i, &di) in dofs.iter().enumerate() {
+        for (j, &dj) in dofs.iter().enumerate() {
+            kme[i * 2 * l + j] += k[6 + di][dj];
+            kme[(g - l + i) * 2 * l + l + j] += k[di][6 + dj];
+        }
+    }
+    let Some(linv) = cholesky_inverse(&a, g) else { return false };
+    // E = L^-T L^-1 K_me
+    let mut e = vec![0.0; g * 2 * l];
+    for col in 0..2 * l {
+        let w: Vec<f64> = (0..g).map(|r| (0..=r).map(|c| linv[r * g + c] * kme[c * 2 * l + col]).sum()).collect();
+        for r in 0..g {
+            e[r * 2 * l + col] = (r..g).map(|c| linv[c * g + r] * w[c]).sum();
+        }
+    }
+    if !e.iter().all(|v| v.is_finite()) {
+        return false;
+    }
+    out.extend(linv);
+    out.extend(e);
+    true
+}
+
+/// `L^-1` (row major) of the Cholesky factor `A = L L^T` of a symmetric `g x g` matrix (row
+/// major); `None` when `A` is not positive definite.
+fn cholesky_inverse(a: &[f64], g: usize) -> Option<Vec<f64>> {
+    let mut lo = vec![0.0; g * g];
+    for j in 0..g {
+        let d = a[j * g + j] - (0..j).map(|c| lo[j * g + c] * lo[j * g + c]).sum::<f64>();
+        if !(d > 0.0 && d.is_finite()) {
+            return None;
+        }
+        let d = d.sqrt();
+        lo[j * g + j] = d;
+        for i in j + 1..g {
+            lo[i * g + j] = (a[i * g + j] - (0..j).map(|c| lo[i * g + c] * lo[j * g + c]).sum::<f64>()) / d;
+        }
+    }
+    // forward substitution, column by column of the identity
+    let mut inv = vec![0.0; g * g];
+    for col in 0..g {
+        for r in col..g {
+            let s: f64 = (col..r).map(|c| lo[r * g + c] * inv[c * g + col]).sum();
+            inv[r * g + col] = ((if r == col { 1.0 } else { 0.0 }) - s) / lo[r * g + r];
+        }
+    }
+    inv.iter().all(|v| v.is_finite()).then_some(inv)
 }
 
 /// Work vectors of [`Subdivided::apply`], allocated once per analysis.
 struct Scratch {
-    /// End DOFs.
+    /// End DOFs of every column of a block.
     ends: Vec<f64>,
-    /// Node displacements along one chain.
-    nodes: Vec<f64>,
-    /// Node forces along one chain.
-    forces: Vec<f64>,
-    /// One chain's interior DOFs.
-    interior: Vec<f64>,
 }
 
 impl Scratch {
-    fn new(sub: &Subdivided) -> Self {
-        let chain = 6 * (sub.parts + 1);
-        Scratch {
-            ends: vec![0.0; sub.n_end],
-            nodes: vec![0.0; chain],
-            forces: vec![0.0; chain],
-            interior: vec![0.0; sub.interior_len()],
-        }
+    fn new(sub: &Subdivided, p: usize) -> Self {
+        Scratch { ends: vec![0.0; sub.n_end * p] }
     }
 }
 
 /// A member's end values of `v` (0 for restrained DOFs).
 fn gather(v: &[f64], ends: &[u32; 12]) -> [f64; 12] {
     std::array::from_fn(|q| if ends[q] == RESTRAINED { 0.0 } else { v[ends[q] as usize] })
-}
-
-/// `G = -Kg` applied along a chain of identical sub-elements `sub` (all with the member's axes):
-/// `disp` are the global displacements of its nodes (6 per node: end i, interior nodes, end j),
-/// `forces` (same length) receives the global nodal forces. Each node is rotated to local axes and
-/// back once, not once per sub-element.
-fn chain_g_product(sub: &Element, axial: f64, torsion: KgTorsion, disp: &mut [f64], forces: &mut [f64]) {
-    let [ax, ay, az] = sub.axes;
-    for v in disp.chunks_exact_mut(3) {
-        let g = [v[0], v[1], v[2]];
-        v[0] = ax[0] * g[0] + ax[1] * g[1] + ax[2] * g[2];
-        v[1] = ay[0] * g[0] + ay[1] * g[1] + ay[2] * g[2];
-        v[2] = az[0] * g[0] + az[1] * g[1] + az[2] * g[2];
-    }
-    forces.iter_mut().for_each(|f| *f = 0.0);
-    for t in 0..disp.len() / 6 - 1 {
-        let d: &[f64; 12] = disp[6 * t..6 * t + 12].try_into().expect("12 entries");
-        let f = sub.local_geometric_product(axial, torsion, d);
-        forces[6 * t..6 * t + 12].iter_mut().zip(&f).for_each(|(a, b)| *a -= b);
-    }
-    for v in forces.chunks_exact_mut(3) {
-        let l = [v[0], v[1], v[2]];
-        for c in 0..3 {
-            v[c] = ax[c] * l[0] + ay[c] * l[1] + az[c] * l[2];
-        }
-    }
-}
-
-/// `(L^-1, A^-1)` for a symmetric positive definite `m x m` matrix `A = L L^T` (column major in,
-/// both row major out, by nalgebra's Cholesky); `None` when `A` is not positive definite.
-fn chain_factors(a: Vec<f64>, m: usize) -> Option<(Vec<f64>, Vec<f64>)> {
-    let cholesky = DMatrix::from_vec(m, m, a).cholesky()?;
-    let linv = cholesky.l().solve_lower_triangular(&DMatrix::identity(m, m))?;
-    if !linv.iter().all(|v| v.is_finite()) {
-        return None;
-    }
-    let inv = linv.transpose() * &linv;
-    // nalgebra stores column major: the transpose's storage is the row-major layout
-    Some((linv.transpose().as_slice().to_vec(), inv.transpose().as_slice().to_vec()))
-}
-
-/// `y = M x` for a row-major `m x m` matrix (unrolled for the two-element chains, `m = 6`).
-fn mat_vec_into(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
-    if m == 6 {
-        mat_vec_fixed::<6>(mat, x, y);
-    } else {
-        for (yi, row) in y.iter_mut().zip(mat.chunks_exact(m)) {
-            *yi = row.iter().zip(x).map(|(a, b)| a * b).sum();
-        }
-    }
-}
-
-/// `y = M^T x` for a row-major `m x m` matrix.
-fn mat_t_vec_into(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
-    y.iter_mut().for_each(|v| *v = 0.0);
-    for (row, &xr) in mat.chunks_exact(m).zip(x) {
-        y.iter_mut().zip(row).for_each(|(yi, a)| *yi += a * xr);
-    }
-}
-
-/// `y -= M x` for a row-major `m x m` matrix.
-fn mat_vec_sub(mat: &[f64], m: usize, x: &[f64], y: &mut [f64]) {
-    for (yi, row) in y.iter_mut().zip(mat.chunks_exact(m)) {
-        *yi -= row.iter().zip(x).map(|(a, b)| a * b).sum::<f64>();
-    }
-}
-
-fn mat_vec_fixed<const M: usize>(mat: &[f64], x: &[f64], y: &mut [f64]) {
-    let (x, y): (&[f64; M], &mut [f64; M]) = (x.try_into().expect("M entries"), y.try_into().expect("M entries"));
-    for (yi, row) in y.iter_mut().zip(mat.chunks_exact(M)) {
-        let row: &[f64; M] = row.try_into().expect("M entries");
-        *yi = row.iter().zip(x).map(|(a, b)| a * b).sum();
-    }
 }
 
 impl PreparedFrame {
@@ -422,19 +512,22 @@ impl PreparedFrame {
         let axial: Vec<f64> = static_result.member_forces.iter().map(|f| f[6]).collect();
         let sub = Subdivided::new(self, &axial, opts.subdivisions)?;
         let n = sub.n();
-        // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric form)
-        let mut start = start_vector(n);
-        sub.w_inv(&mut start);
-        let mut scratch = Scratch::new(&sub);
-        let mut result =
-            lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(opts.torsion, x, y, &mut scratch), opts.modes);
-        for x in &mut result.vectors {
-            sub.w_inv_t(x);
-        }
+        let p = BLOCK.min(n.max(1));
+        // start: W^-1 P for a fixed pseudo-random P (the K-normalised K^-1 P of the unsymmetric form)
+        let mut start = start_vector(n * p);
+        sub.w_inv(&mut start, p);
+        let mut scratch = Scratch::new(&sub, p);
+        let mut result = block_lanczos(
+            start,
+            p,
+            |x: &[f64], y: &mut [f64]| sub.apply(opts.torsion, x, y, p, &mut scratch),
+            opts.modes,
+        );
+        sub.w_inv_t(&mut result.vectors, result.mu.len());
         let n_interior = sub.n_chains * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result
             .vectors
-            .iter()
+            .chunks_exact(n.max(1))
             .map(|v| mode_shape(&self.dofs, sub.n_end, v, model.nodes.len(), n_interior))
             .collect();
         if opts.modes > 0 && result.mu.is_empty() && result.any_positive {
@@ -488,86 +581,179 @@ fn mode_shape(dofs: &DofMap, n_end: usize, v: &[f64], n_nodes: usize, n_interior
 struct Lanczos {
     /// Converged largest positive eigenvalues of the operator, descending.
     mu: Vec<f64>,
-    /// Their (unit) eigenvectors.
-    vectors: Vec<Vec<f64>>,
+    /// Their (unit) eigenvectors, the columns of a column-major `n x mu.len()` block.
+    vectors: Vec<f64>,
+    /// Operator applications (Lanczos vectors: block steps times the block size).
     steps: usize,
     /// Whether any positive eigenvalue was seen (false: no compression anywhere).
     any_positive: bool,
 }
 
+/// One step of a xorshift generator: values in [-0.5, 0.5).
+fn xorshift(s: &mut u64) -> f64 {
+    *s ^= *s << 13;
+    *s ^= *s >> 7;
+    *s ^= *s << 17;
+    (*s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+}
+
 /// A deterministic start vector (xorshift; values in [-0.5, 0.5)).
 fn start_vector(n: usize) -> Vec<f64> {
     let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
-    (0..n)
-        .map(|_| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        })
-        .collect()
+    (0..n).map(|_| xorshift(&mut s)).collect()
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// Lanczos with full reorthogonalisation on the symmetric operator `apply` (`y = A x`), from
-/// `start` (any scale).
-fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
-    let n = start.len();
-    let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
-    let start_norm = dot(&start, &start).sqrt();
-    if wanted == 0 || n == 0 || start_norm.is_nan() || start_norm <= 0.0 {
-        return out;
+/// `c = Q^T v`, `v -= Q c` for the `k` columns of the column-major basis `q` (`n` rows): one
+/// classical Gram-Schmidt pass of the block `v` (`n x p`); `c` is `k x p`, column major.
+fn gram_schmidt_pass(q: &[f64], n: usize, k: usize, v: &mut [f64], p: usize, c: &mut [f64]) {
+    if k == 0 {
+        return;
     }
-    let m_max = n.min(40 + 12 * wanted);
-    // Lanczos vectors as the columns of a column-major n x m block (for the Gram-Schmidt GEMVs)
-    let mut q: Vec<f64> = Vec::with_capacity(n * m_max.min(64));
-    let col = |i: usize| i * n..(i + 1) * n;
-    let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
-    q.extend(start.iter().map(|v| v / start_norm));
-    let mut r = vec![0.0; n];
-    let mut coef = vec![0.0; m_max];
-    loop {
-        let m = q.len() / n;
-        let j = m - 1;
-        apply(&q[col(j)], &mut r);
-        out.steps += 1;
-        alpha.push(dot(&q[col(j)], &r));
-        // three-term recurrence, then full reorthogonalisation (classical Gram-Schmidt; a second
-        // pass only when the first removed much, Kahan's "twice is enough")
-        let a = alpha[j];
-        r.iter_mut().zip(&q[col(j)]).for_each(|(x, y)| *x -= a * y);
-        if j > 0 {
-            let bp = beta[j - 1];
-            r.iter_mut().zip(&q[col(j - 1)]).for_each(|(x, y)| *x -= bp * y);
-        }
-        let qm = MatRef::from_column_major_slice(&q, n, m);
-        for _ in 0..2 {
-            let before = dot(&r, &r);
-            let c = MatMut::from_column_major_slice_mut(&mut coef[..m], m, 1);
-            matmul(c, Accum::Replace, qm.transpose(), MatRef::from_column_major_slice(&r, n, 1), 1.0, Par::Seq);
-            let c = MatRef::from_column_major_slice(&coef[..m], m, 1);
-            matmul(MatMut::from_column_major_slice_mut(&mut r, n, 1), Accum::Add, qm, c, -1.0, Par::Seq);
-            if dot(&r, &r) > 0.5 * before {
+    let qm = MatRef::from_column_major_slice(&q[..n * k], n, k);
+    let cm = MatMut::from_column_major_slice_mut(&mut c[..k * p], k, p);
+    matmul(cm, Accum::Replace, qm.transpose(), MatRef::from_column_major_slice(&v[..n * p], n, p), 1.0, Par::Seq);
+    let cr = MatRef::from_column_major_slice(&c[..k * p], k, p);
+    matmul(MatMut::from_column_major_slice_mut(&mut v[..n * p], n, p), Accum::Add, qm, cr, -1.0, Par::Seq);
+}
+
+/// Appends the orthonormalised columns of the `n x p` block `r` to the basis `q` (column major,
+/// orthonormal columns or zero ones) and returns the upper-triangular `p x p` `B` (column major)
+/// of `r = Q_new B + (components along the old basis)`: the QR step of block Lanczos, with full
+/// reorthogonalisation by classical Gram-Schmidt (a block pass against the old basis, then per
+/// column against the whole basis, repeated while a pass removes more than half the norm: Kahan's
+/// "twice is enough"). A column left with a norm `<= tol` is deflated (Grimes, Lewis & Simon,
+/// *A shifted block Lanczos algorithm for solving sparse symmetric generalized eigenproblems*,
+/// SIAM J. Matrix Anal. Appl. 15 (1994), sec. 3): its diagonal in `B` is 0 and its basis column is
+/// a pseudo-random vector orthogonalised against the basis, or zero when the basis already spans
+/// the space (a zero column only adds a zero eigenvalue to the block-tridiagonal matrix).
+fn extend_basis(q: &mut Vec<f64>, n: usize, r: &mut [f64], p: usize, tol: f64, rng: &mut u64) -> Vec<f64> {
+    let k0 = q.len() / n;
+    let mut b = vec![0.0; p * p];
+    let mut c = vec![0.0; (k0 + p) * p];
+    let before: Vec<f64> = r.chunks_exact(n).map(|v| dot(v, v)).collect();
+    gram_schmidt_pass(q, n, k0, r, p, &mut c);
+    for (k, v) in r.chunks_exact_mut(n).enumerate() {
+        // against the new columns so far, then further passes against everything
+        let mut prev = before[k];
+        for pass in 0..4 {
+            let k_all = q.len() / n;
+            let from = if pass == 0 { k0 } else { 0 };
+            let cols = &q[from * n..k_all * n];
+            gram_schmidt_pass(cols, n, k_all - from, v, 1, &mut c);
+            for i in 0..k {
+                b[k * p + i] += c[k0 - from + i];
+            }
+            let now = dot(v, v);
+            if now > 0.5 * prev || pass == 3 {
                 break;
             }
+            prev = now;
         }
-        let b = dot(&r, &r).sqrt();
-        let breakdown = b.is_nan() || b <= 1e-12 * alpha.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        let check = (m >= (2 * wanted + 10).min(m_max) && m % 2 == 0) || m == m_max || breakdown;
-        if check {
-            let mut t = DMatrix::<f64>::zeros(m, m);
-            for i in 0..m {
-                t[(i, i)] = alpha[i];
-                if i + 1 < m {
-                    t[(i, i + 1)] = beta[i];
-                    t[(i + 1, i)] = beta[i];
+        let norm = dot(v, v).sqrt();
+        if norm > tol {
+            b[k * p + k] = norm;
+            q.extend(v.iter().map(|x| x / norm));
+            continue;
+        }
+        // deflation: a pseudo-random replacement, orthogonal to the basis
+        v.iter_mut().for_each(|x| *x = xorshift(rng));
+        let initial = dot(v, v);
+        let mut prev = initial;
+        for _ in 0..4 {
+            let k_all = q.len() / n;
+            gram_schmidt_pass(q, n, k_all, v, 1, &mut c);
+            let now = dot(v, v);
+            if now > 0.5 * prev {
+                break;
+            }
+            prev = now;
+        }
+        let norm = dot(v, v).sqrt();
+        if norm > 1e-10 * initial.sqrt() {
+            q.extend(v.iter().map(|x| x / norm));
+        } else {
+            q.extend(std::iter::repeat(0.0).take(n));
+        }
+    }
+    b
+}
+
+/// Block Lanczos with full reorthogonalisation on the symmetric operator `apply` (`Y = A X` for
+/// column-major `n x p` blocks), from the `p` columns of `start` (any scale): the block
+/// three-term recurrence `A Q_j = Q_{j-1} B_{j-1}^T + Q_j A_j + Q_{j+1} B_j` of Golub & Underwood,
+/// *The block Lanczos method for computing eigenvalues*, in Mathematical Software III (1977), with
+/// the QR, deflation and convergence test of Grimes, Lewis & Simon (1994, see [`extend_basis`]).
+/// The Ritz values are the eigenvalues of the block-tridiagonal `T` (diagonal blocks `A_j`,
+/// off-diagonal `B_j`); a Ritz pair `(theta, s)` has residual norm `|B_m s_m|`, `s_m` the last
+/// `p` entries of `s`. A block serves `p` vectors per pass over the operator's data, and finds
+/// eigenvalues of multiplicity up to `p`.
+fn block_lanczos(start: Vec<f64>, p: usize, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
+    let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
+    let n = start.len().checked_div(p).unwrap_or(0);
+    let start_norm = start.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    if wanted == 0 || n == 0 || start_norm.is_nan() || start_norm <= 0.0 || !start_norm.is_finite() {
+        return out;
+    }
+    // most basis columns (the dimension of T); the basis never exceeds n independent columns
+    let cap = 40 + 12 * wanted;
+    let mut q: Vec<f64> = Vec::with_capacity(n * (cap + p).min(66));
+    let mut rng: u64 = 0x2545_F491_4F6C_DD1D;
+    let mut r = start;
+    extend_basis(&mut q, n, &mut r, p, 1e-12 * start_norm * (n as f64).sqrt(), &mut rng);
+    let (mut a_blocks, mut b_blocks) = (Vec::<Vec<f64>>::new(), Vec::<Vec<f64>>::new());
+    let mut a_norm = 0.0f64;
+    loop {
+        let cols = q.len() / n;
+        let j0 = cols - p;
+        apply(&q[j0 * n..cols * n], &mut r);
+        out.steps += p;
+        let qj = MatRef::from_column_major_slice(&q[j0 * n..cols * n], n, p);
+        let mut a = vec![0.0; p * p];
+        let am = MatMut::from_column_major_slice_mut(&mut a, p, p);
+        matmul(am, Accum::Replace, qj.transpose(), MatRef::from_column_major_slice(&r, n, p), 1.0, Par::Seq);
+        for i in 0..p {
+            for k in 0..i {
+                let v = 0.5 * (a[i * p + k] + a[k * p + i]);
+                a[i * p + k] = v;
+                a[k * p + i] = v;
+            }
+        }
+        a_norm = a.iter().fold(a_norm, |m, v| m.max(v.abs()));
+        // three-term recurrence, then the QR of the remainder with full reorthogonalisation
+        let rm = MatMut::from_column_major_slice_mut(&mut r, n, p);
+        matmul(rm, Accum::Add, qj, MatRef::from_column_major_slice(&a, p, p), -1.0, Par::Seq);
+        if let Some(bp) = b_blocks.last() {
+            let qp = MatRef::from_column_major_slice(&q[(j0 - p) * n..j0 * n], n, p);
+            let bt = MatRef::from_column_major_slice(bp, p, p).transpose();
+            matmul(MatMut::from_column_major_slice_mut(&mut r, n, p), Accum::Add, qp, bt, -1.0, Par::Seq);
+        }
+        a_blocks.push(a);
+        let b = extend_basis(&mut q, n, &mut r, p, 1e-12 * a_norm, &mut rng);
+        let breakdown = q[cols * n..].iter().all(|&v| v == 0.0);
+        let exhausted = breakdown || cols + p > cap;
+        if cols >= (2 * wanted + 10).min(cap) || exhausted {
+            let mut t = DMatrix::<f64>::zeros(cols, cols);
+            for (j, a) in a_blocks.iter().enumerate() {
+                for i in 0..p {
+                    for k in 0..p {
+                        t[(j * p + i, j * p + k)] = a[k * p + i];
+                    }
+                }
+            }
+            for (j, bj) in b_blocks.iter().enumerate() {
+                for i in 0..p {
+                    for k in 0..p {
+                        t[((j + 1) * p + i, j * p + k)] = bj[k * p + i];
+                        t[(j * p + k, (j + 1) * p + i)] = bj[k * p + i];
+                    }
                 }
             }
             let eig = SymmetricEigen::new(t);
-            let mut order: Vec<usize> = (0..m).collect();
+            let mut order: Vec<usize> = (0..cols).collect();
             order.sort_by(|&a, &c| eig.eigenvalues[c].total_cmp(&eig.eigenvalues[a]).then(a.cmp(&c)));
             let scale = eig.eigenvalues.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
             // round-off makes a tension-only Kg show tiny positive mu: ignore those below 1e-10 of the spectrum
@@ -578,28 +764,128 @@ fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: u
                 .iter()
                 .map(|&i| {
                     let mu = eig.eigenvalues[i];
-                    breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-5 * mu
+                    // residual |B_m s_m|
+                    let res2: f64 = (0..p)
+                        .map(|row| {
+                            (row..p).map(|k| b[k * p + row] * eig.eigenvectors[(cols - p + k, i)]).sum::<f64>().powi(2)
+                        })
+                        .sum();
+                    breakdown || res2.sqrt() <= 1e-5 * mu
                 })
                 .collect();
-            let exhausted = breakdown || m == m_max;
             let done = (take.len() == wanted && converged.iter().all(|&c| c)) || exhausted;
             if done {
-                for (&i, &c) in take.iter().zip(&converged) {
-                    if !c {
-                        break;
-                    }
-                    let mut v = vec![0.0; n];
-                    for l in 0..m {
-                        let s = eig.eigenvectors[(l, i)];
-                        v.iter_mut().zip(&q[col(l)]).for_each(|(a, b)| *a += s * b);
-                    }
+                let k = converged.iter().take_while(|&&c| c).count();
+                // Ritz vectors Q S in one product
+                let mut s = vec![0.0; cols * k];
+                for (sc, &i) in s.chunks_exact_mut(cols).zip(&take[..k]) {
+                    sc.iter_mut().enumerate().for_each(|(l, v)| *v = eig.eigenvectors[(l, i)]);
                     out.mu.push(eig.eigenvalues[i]);
-                    out.vectors.push(v);
+                }
+                out.vectors = vec![0.0; n * k];
+                if k > 0 {
+                    matmul(
+                        MatMut::from_column_major_slice_mut(&mut out.vectors, n, k),
+                        Accum::Replace,
+                        MatRef::from_column_major_slice(&q[..n * cols], n, cols),
+                        MatRef::from_column_major_slice(&s, cols, k),
+                        1.0,
+                        Par::Seq,
+                    );
                 }
                 return out;
             }
         }
-        beta.push(b);
-        q.extend(r.iter().map(|v| v / b));
+        b_blocks.push(b);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A symmetric `n x n` matrix with the given eigenvalues (the rest spread over [-1, 0.5]) and
+    /// pseudo-random eigenvectors; column major.
+    fn test_matrix(n: usize, top: &[f64]) -> DMatrix<f64> {
+        let mut s = 0x1234_5678_9ABC_DEF1;
+        let m = DMatrix::from_fn(n, n, |_, _| xorshift(&mut s));
+        let q = m.qr().q();
+        let d = DMatrix::from_fn(n, n, |i, j| {
+            if i != j {
+                0.0
+            } else if i < top.len() {
+                top[i]
+            } else {
+                -1.0 + 1.5 * (i - top.len()) as f64 / n as f64
+            }
+        });
+        let a = &q * d * q.transpose();
+        (&a + a.transpose()) * 0.5
+    }
+
+    fn run(a: &DMatrix<f64>, p: usize, wanted: usize) -> Lanczos {
+        let n = a.nrows();
+        let start = start_vector(n * p);
+        block_lanczos(
+            start,
+            p,
+            |x: &[f64], y: &mut [f64]| {
+                let x = DMatrix::from_column_slice(n, p, x);
+                y.copy_from_slice((a * x).as_slice());
+            },
+            wanted,
+        )
+    }
+
+    /// The Lanczos eigenvalues against nalgebra's dense ones, and the eigenvector residuals.
+    fn check(a: &DMatrix<f64>, got: &Lanczos, wanted: usize) {
+        let n = a.nrows();
+        let mut exact: Vec<f64> =
+            SymmetricEigen::new(a.clone()).eigenvalues.iter().copied().filter(|&v| v > 1e-9).collect();
+        exact.sort_by(|x, y| y.total_cmp(x));
+        exact.truncate(wanted);
+        assert_eq!(got.mu.len(), exact.len(), "{:?} vs {exact:?}", got.mu);
+        for (k, (mu, e)) in got.mu.iter().zip(&exact).enumerate() {
+            assert!((mu - e).abs() <= 1e-10 * e.abs(), "{:?} vs {exact:?}", got.mu);
+            let v = DMatrix::from_column_slice(n, 1, &got.vectors[k * n..(k + 1) * n]);
+            let res = (a * &v - &v * *mu).norm();
+            assert!(res <= 1e-4 * mu && (v.norm() - 1.0).abs() < 1e-10, "residual {res}");
+        }
+    }
+
+    #[test]
+    fn block_lanczos_finds_the_largest_eigenvalues() {
+        let distinct = test_matrix(150, &[5.0, 4.0, 3.0, 2.5, 2.0, 1.8, 1.7]);
+        for p in [1, 2, 3] {
+            check(&distinct, &run(&distinct, p, 6), 6);
+        }
+        // exactly repeated eigenvalues: a block of p finds up to p copies
+        let double = test_matrix(150, &[5.0, 4.0, 4.0, 3.0, 2.5, 2.5, 1.7]);
+        check(&double, &run(&double, 2, 6), 6);
+        let triple = test_matrix(150, &[5.0, 4.0, 4.0, 3.0, 3.0, 3.0, 1.7]);
+        check(&triple, &run(&triple, 3, 6), 6);
+        // fewer positive eigenvalues than wanted, and a space smaller than the block basis cap
+        let small = test_matrix(7, &[2.0, 1.0]);
+        for p in [1, 2, 3] {
+            let got = run(&small, p, 6);
+            check(&small, &got, 6);
+            assert!(got.any_positive);
+        }
+        // no positive eigenvalue at all
+        let negative = -DMatrix::<f64>::identity(20, 20);
+        let got = run(&negative, 2, 3);
+        assert!(got.mu.is_empty() && !got.any_positive);
+    }
+
+    #[test]
+    fn chain_factors_invert_the_interior_block() {
+        let mut chol = vec![4.0, 2.0, 2.0, 3.0];
+        let linv = cholesky_inverse(&chol, 2).unwrap();
+        // L^-1 A L^-T = I
+        let l = DMatrix::from_row_slice(2, 2, &linv);
+        let a = DMatrix::from_row_slice(2, 2, &chol);
+        assert!((&l * a * l.transpose() - DMatrix::identity(2, 2)).norm() < 1e-14);
+        chol[3] = 0.5;
+        assert!(cholesky_inverse(&chol, 2).is_none());
     }
 }

@@ -148,24 +148,29 @@ impl Factor {
         }
     }
 
-    /// `x = L_K^-1 x`, where `K = L_K L_K^T` with `L_K = S^-1 L` (`S` the unit-diagonal scaling).
-    pub fn half_solve(&self, x: &mut [f64]) {
-        x.iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
-        let n = x.len();
+    /// `X = L_K^-1 X` for the `k` columns of a column-major block, where `K = L_K L_K^T` with
+    /// `L_K = S^-1 L` (`S` the unit-diagonal scaling): column `c` is `x[c * stride..c * stride + n]`
+    /// (`n` the number of equations). One pass over the factor serves all columns.
+    pub fn half_solve_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
+        for c in 0..k {
+            x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
+        }
         let l = self.supernodal();
-        let mut mem = MemBuffer::new(l.symbolic().solve_in_place_scratch::<f64>(1, Par::Seq));
-        let mat = MatMut::from_column_major_slice_mut(x, n, 1);
+        let mut mem = MemBuffer::new(l.symbolic().solve_in_place_scratch::<f64>(k, Par::Seq));
+        let mat = MatMut::from_column_major_slice_with_stride_mut(x, n, k, stride);
         l.l_solve_with_conj(Conj::No, mat, Par::Seq, MemStack::new(&mut mem));
     }
 
-    /// `x = L_K^-T x` (see [`Factor::half_solve`]).
-    pub fn half_solve_transpose(&self, x: &mut [f64]) {
-        let n = x.len();
+    /// `X = L_K^-T X` for the `k` columns of a column-major block (see
+    /// [`Factor::half_solve_block`]).
+    pub fn half_solve_transpose_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
         let l = self.supernodal();
-        let mut mem = MemBuffer::new(l.symbolic().solve_in_place_scratch::<f64>(1, Par::Seq));
-        let mat = MatMut::from_column_major_slice_mut(x, n, 1);
+        let mut mem = MemBuffer::new(l.symbolic().solve_in_place_scratch::<f64>(k, Par::Seq));
+        let mat = MatMut::from_column_major_slice_with_stride_mut(x, n, k, stride);
         l.l_transpose_solve_with_conj(Conj::No, mat, Par::Seq, MemStack::new(&mut mem));
-        x.iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
+        for c in 0..k {
+            x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
+        }
     }
 
     /// Solves `K x = rhs` in place.
