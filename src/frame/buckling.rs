@@ -5,7 +5,7 @@
 //! over-estimates the Euler load by about 20 %, two bring it within 0.5 %). Pin-ended bars are
 //! not subdivided (their string stiffness is exact; an interior node would be a mechanism).
 //!
-//! The eigen-solver is (block) Lanczos with full reorthogonalisation on the symmetric operator
+//! The eigen-solver is Lanczos with full reorthogonalisation on the symmetric operator
 //! `W^-1 (-Kg) W^-T`, where `K = W W^T` is the Cholesky-like factorisation of the subdivided
 //! stiffness: its largest positive eigenvalues `mu = 1 / lambda` are the wanted lowest positive
 //! buckling factors, and the mode shapes are `phi = W^-T x` (the spectral transformation of
@@ -15,10 +15,10 @@
 //! eliminated onto the static analysis's factor (see `Subdivided`), so no second factorisation is
 //! made. The mode shapes are one multi-column `W^-T` solve of the Ritz vectors (themselves one
 //! matrix product of the Lanczos basis). Ritz pairs are accepted when the residual bound
-//! `|B_m s_m| <= 1e-5 |mu|` (`beta_m |s_m|` for a block size of 1): by the Kato-Temple inequality
-//! the Ritz value's error is at most the residual squared over the gap to the rest of the
-//! spectrum, so the factors are accurate to about 1e-10 |mu| / (relative gap); on the case study
-//! they agree with a 1e-7 acceptance to 2e-11, in 6 fewer steps.
+//! `beta_m |s_m| <= 1e-5 |mu|`: by the Kato-Temple inequality the Ritz value's error is at most the
+//! residual squared over the gap to the rest of the spectrum, so the factors are accurate to about
+//! 1e-10 |mu| / (relative gap); on the case study they agree with a 1e-7 acceptance to 2e-11, in 6
+//! fewer steps.
 
 use super::assemble::{DofMap, RESTRAINED};
 use super::element::{Element, KgTorsion, Mat12};
@@ -34,9 +34,6 @@ use serde::Serialize;
 /// (`6 (s - 1)` square) is kept dense, so the memory grows with `s^2` per member, and the Euler load
 /// has converged long before.
 pub(crate) const MAX_SUBDIVISIONS: usize = 8;
-
-/// Block size of the Lanczos iteration.
-const BLOCK: usize = 1;
 
 /// Buckling analysis settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -76,8 +73,7 @@ pub struct BucklingResult {
     pub torsion: KgTorsion,
     /// Free DOFs of the subdivided model.
     pub n_dofs: usize,
-    /// Lanczos vectors generated (= applications of the operator, each a forward and a backward
-    /// sparse triangular solve; a block step of the block Lanczos iteration generates several).
+    /// Lanczos steps taken (= sparse solves).
     pub lanczos_steps: usize,
 }
 
@@ -258,7 +254,7 @@ impl<'a> Subdivided<'a> {
                 disp[..6].copy_from_slice(&u[..6]);
                 disp[6 * nn - 6..6 * nn].copy_from_slice(&u[6..]);
                 let y = &mut xm[first - ne..first - ne + m];
-                interior_displacements(data, self.parts, &u, y, &mut disp);
+                interior_displacements_dyn(data, self.parts, &u, y, &mut disp);
                 for (t, yt) in y.chunks_exact_mut(6).enumerate() {
                     let d: [f64; 6] = disp[6 * t + 6..6 * t + 12].try_into().expect("6 entries");
                     let [ax, ay, az] = mem.sub.axes;
@@ -272,92 +268,158 @@ impl<'a> Subdivided<'a> {
         }
     }
 
-    /// The Lanczos operator `Y = W^-1 G W^-T X` with `G = -Kg` on the `p` columns of the
-    /// column-major `n x p` block `x`, in one pass over the members between two multi-column
-    /// static half solves: per member and column, in the member's local axes, the interior rows of
+    /// The Lanczos operator `y = W^-1 G W^-T x` with `G = -Kg`, in one pass over the members
+    /// between the two static half solves: per member, in its local axes, the interior rows of
     /// `W^-T x`, the element-by-element `G` product along its chain and the interior rows of
     /// `W^-1` (each member's interior rows of `G W^-T x` come from its own sub-elements only).
-    fn apply(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], p: usize, scratch: &mut Scratch) {
+    fn apply(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], scratch: &mut Scratch) {
         let (n, ne) = (self.n(), self.n_end);
-        let ends = &mut scratch.ends[..ne * p];
-        for (ve, xc) in ends.chunks_exact_mut(ne).zip(x.chunks_exact(n)) {
-            ve.copy_from_slice(&xc[..ne]);
-        }
-        self.frame.factor.half_solve_transpose_block(ends, ne, p, ne);
-        let y = &mut y[..n * p];
-        for yc in y.chunks_exact_mut(n) {
-            yc[..ne].iter_mut().for_each(|v| *v = 0.0);
-        }
+        let ve = &mut scratch.ends;
+        ve.copy_from_slice(&x[..ne]);
+        self.frame.factor.half_solve_transpose_block(ve, ne, 1, ne);
+        y[..ne].iter_mut().for_each(|v| *v = 0.0);
         match self.parts {
-            1 => self.member_pass::<1>(torsion, x, y, ends),
-            2 => self.member_pass::<2>(torsion, x, y, ends),
-            3 => self.member_pass::<3>(torsion, x, y, ends),
-            4 => self.member_pass::<4>(torsion, x, y, ends),
-            5 => self.member_pass::<5>(torsion, x, y, ends),
-            6 => self.member_pass::<6>(torsion, x, y, ends),
-            7 => self.member_pass::<7>(torsion, x, y, ends),
-            _ => self.member_pass::<MAX_SUBDIVISIONS>(torsion, x, y, ends),
+            1 => self.member_pass::<1>(torsion, x, y, ve),
+            2 => self.member_pass::<2>(torsion, x, y, ve),
+            3 => self.member_pass::<3>(torsion, x, y, ve),
+            4 => self.member_pass::<4>(torsion, x, y, ve),
+            5 => self.member_pass::<5>(torsion, x, y, ve),
+            6 => self.member_pass::<6>(torsion, x, y, ve),
+            7 => self.member_pass::<7>(torsion, x, y, ve),
+            _ => self.member_pass::<MAX_SUBDIVISIONS>(torsion, x, y, ve),
         }
-        self.frame.factor.half_solve_block(y, ne, p, n);
+        self.frame.factor.half_solve_block(y, ne, 1, n);
     }
 
     /// The member pass of [`Subdivided::apply`] for `S = parts` (known at compile time, so the
-    /// group loops unroll): `ends` holds the end rows of `W^-T x` of every column.
-    fn member_pass<const S: usize>(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], ends: &[f64]) {
-        let (n, ne) = (self.n(), self.n_end);
+    /// group loops unroll): `ve` are the end rows of `W^-T x`.
+    fn member_pass<const S: usize>(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], ve: &[f64]) {
+        let ne = self.n_end;
         let m = 6 * (S - 1);
+        let (ye, ym) = y.split_at_mut(ne);
         let mut disp = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
         let mut forces = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
         for mem in &self.members {
             let nn = if mem.chain.is_some() { S + 1 } else { 2 };
-            for ((ve, xc), yc) in ends.chunks_exact(ne).zip(x.chunks_exact(n)).zip(y.chunks_exact_mut(n)) {
-                let (ye, ym) = yc.split_at_mut(ne);
-                let u = mem.sub.to_local(&gather(ve, &mem.ends));
-                disp[..6].copy_from_slice(&u[..6]);
-                disp[6 * nn - 6..6 * nn].copy_from_slice(&u[6..]);
-                let chain = mem.chain.map(|c| self.chain(c));
-                if let Some((data, first)) = chain {
-                    interior_displacements(data, S, &u, &xc[first..first + m], &mut disp);
-                }
-                forces[..6 * nn].iter_mut().for_each(|f| *f = 0.0);
-                for t in 0..nn - 1 {
-                    let d: &[f64; 12] = disp[6 * t..6 * t + 12].try_into().expect("12 entries");
-                    let f = mem.sub.local_geometric_product(mem.axial, torsion, d);
-                    forces[6 * t..6 * t + 12].iter_mut().zip(&f).for_each(|(a, b)| *a -= b);
-                }
-                let mut f = [0.0; 12];
-                f[..6].copy_from_slice(&forces[..6]);
-                f[6..].copy_from_slice(&forces[6 * nn - 6..6 * nn]);
-                if let Some((data, first)) = chain {
-                    // interior rows L^-1 g_m, end forces -= E^T g_m, group by group
-                    let out = &mut ym[first - ne..first - ne + m];
-                    let (mut d_off, mut x_off) = (0, 0);
-                    for dofs in GROUPS {
-                        let (l, g) = (dofs.len(), dofs.len() * (S - 1));
-                        let (linv, e) = data[d_off..d_off + group_len(l, S)].split_at(g * g);
-                        let mut gm = [0.0; 2 * (MAX_SUBDIVISIONS - 1)];
-                        for (r, v) in gm[..g].iter_mut().enumerate() {
-                            *v = forces[6 * (r / l + 1) + dofs[r % l]];
-                        }
-                        lower_mat_vec(linv, g, &gm[..g], &mut out[x_off..x_off + g]);
-                        for (r, &gr) in gm[..g].iter().enumerate() {
-                            for (k, &d) in dofs.iter().enumerate() {
-                                f[d] -= e[r * 2 * l + k] * gr;
-                                f[6 + d] -= e[r * 2 * l + l + k] * gr;
-                            }
-                        }
-                        d_off += group_len(l, S);
-                        x_off += g;
-                    }
-                }
-                let f = mem.sub.to_global(&f);
-                for (q, &eq) in mem.ends.iter().enumerate() {
-                    if eq != RESTRAINED {
-                        ye[eq as usize] += f[q];
-                    }
+            let u = mem.sub.to_local(&gather(ve, &mem.ends));
+            disp[..6].copy_from_slice(&u[..6]);
+            disp[6 * nn - 6..6 * nn].copy_from_slice(&u[6..]);
+            let chain = mem.chain.map(|c| self.chain(c));
+            if let Some((data, first)) = chain {
+                interior_displacements::<S>(data, &u, &x[first..first + m], &mut disp);
+            }
+            forces[..6 * nn].iter_mut().for_each(|f| *f = 0.0);
+            for t in 0..nn - 1 {
+                let d: &[f64; 12] = disp[6 * t..6 * t + 12].try_into().expect("12 entries");
+                let f = mem.sub.local_geometric_product(mem.axial, torsion, d);
+                forces[6 * t..6 * t + 12].iter_mut().zip(&f).for_each(|(a, b)| *a -= b);
+            }
+            let mut f = [0.0; 12];
+            f[..6].copy_from_slice(&forces[..6]);
+            f[6..].copy_from_slice(&forces[6 * nn - 6..6 * nn]);
+            if let Some((data, first)) = chain {
+                interior_forces::<S>(data, &forces, &mut ym[first - ne..first - ne + m], &mut f);
+            }
+            let f = mem.sub.to_global(&f);
+            for (q, &eq) in mem.ends.iter().enumerate() {
+                if eq != RESTRAINED {
+                    ye[eq as usize] += f[q];
                 }
             }
         }
+    }
+}
+
+/// The local interior displacements of `W^-T x` along a chain of `S` sub-elements,
+/// `L^-T x_m - E u` per group, into `disp` (6 per node: end i, interior nodes, end j; the
+/// interior nodes are written). `u` are the local end displacements, `xm` the chain's interior
+/// rows of `x` (group coordinates).
+fn interior_displacements<const S: usize>(data: &[f64], u: &[f64; 12], xm: &[f64], disp: &mut [f64]) {
+    let (d1, d2) = (group_len(1, S), group_len(2, S));
+    let (x1, x2) = (S - 1, 2 * (S - 1));
+    group_displacements::<S, 1>(&data[..d1], [0], u, &xm[..x1], disp);
+    group_displacements::<S, 1>(&data[d1..2 * d1], [3], u, &xm[x1..2 * x1], disp);
+    group_displacements::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], u, &xm[2 * x1..2 * x1 + x2], disp);
+    group_displacements::<S, 2>(&data[2 * d1 + d2..], [2, 4], u, &xm[2 * x1 + x2..], disp);
+}
+
+/// [`interior_displacements`] for a `parts` known at run time (2 to [`MAX_SUBDIVISIONS`]).
+fn interior_displacements_dyn(data: &[f64], parts: usize, u: &[f64; 12], xm: &[f64], disp: &mut [f64]) {
+    match parts {
+        2 => interior_displacements::<2>(data, u, xm, disp),
+        3 => interior_displacements::<3>(data, u, xm, disp),
+        4 => interior_displacements::<4>(data, u, xm, disp),
+        5 => interior_displacements::<5>(data, u, xm, disp),
+        6 => interior_displacements::<6>(data, u, xm, disp),
+        7 => interior_displacements::<7>(data, u, xm, disp),
+        _ => interior_displacements::<MAX_SUBDIVISIONS>(data, u, xm, disp),
+    }
+}
+
+/// One group's part of [`interior_displacements`]: `L` DOFs per node, `dofs` their indices.
+#[inline(always)]
+fn group_displacements<const S: usize, const L: usize>(
+    data: &[f64],
+    dofs: [usize; L],
+    u: &[f64; 12],
+    xg: &[f64],
+    disp: &mut [f64],
+) {
+    let g = L * (S - 1);
+    let (linv, e) = data.split_at(g * g);
+    let mut ue = [0.0; 4];
+    for (k, &d) in dofs.iter().enumerate() {
+        ue[k] = u[d];
+        ue[L + k] = u[6 + d];
+    }
+    for r in 0..g {
+        let mut v = 0.0;
+        for c in r..g {
+            v += linv[c * g + r] * xg[c];
+        }
+        for k in 0..2 * L {
+            v -= e[r * 2 * L + k] * ue[k];
+        }
+        disp[6 * (r / L + 1) + dofs[r % L]] = v;
+    }
+}
+
+/// The interior rows of `W^-1` for a chain's local forces `forces` (6 per node, as `disp` of
+/// [`interior_displacements`]): `out = L^-1 g_m` and the local end forces `f -= E^T g_m`, per group.
+fn interior_forces<const S: usize>(data: &[f64], forces: &[f64], out: &mut [f64], f: &mut [f64; 12]) {
+    let (d1, d2) = (group_len(1, S), group_len(2, S));
+    let (x1, x2) = (S - 1, 2 * (S - 1));
+    group_forces::<S, 1>(&data[..d1], [0], forces, &mut out[..x1], f);
+    group_forces::<S, 1>(&data[d1..2 * d1], [3], forces, &mut out[x1..2 * x1], f);
+    group_forces::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], forces, &mut out[2 * x1..2 * x1 + x2], f);
+    group_forces::<S, 2>(&data[2 * d1 + d2..], [2, 4], forces, &mut out[2 * x1 + x2..], f);
+}
+
+/// One group's part of [`interior_forces`].
+#[inline(always)]
+fn group_forces<const S: usize, const L: usize>(
+    data: &[f64],
+    dofs: [usize; L],
+    forces: &[f64],
+    out: &mut [f64],
+    f: &mut [f64; 12],
+) {
+    let g = L * (S - 1);
+    let (linv, e) = data.split_at(g * g);
+    let mut gm = [0.0; 2 * (MAX_SUBDIVISIONS - 1)];
+    for (r, v) in gm[..g].iter_mut().enumerate() {
+        *v = forces[6 * (r / L + 1) + dofs[r % L]];
+    }
+    lower_mat_vec(linv, g, &gm[..g], out);
+    let mut fe = [0.0; 4];
+    for (r, &gr) in gm[..g].iter().enumerate() {
+        for (k, v) in fe[..2 * L].iter_mut().enumerate() {
+            *v += e[r * 2 * L + k] * gr;
+        }
+    }
+    for (k, &d) in dofs.iter().enumerate() {
+        f[d] -= fe[k];
+        f[6 + d] -= fe[L + k];
     }
 }
 
@@ -365,35 +427,6 @@ impl<'a> Subdivided<'a> {
 fn group_len(l: usize, parts: usize) -> usize {
     let g = l * (parts - 1);
     g * g + 2 * l * g
-}
-
-/// The local interior displacements of `W^-T x` along a chain, `L^-T x_m - E u` per group, into
-/// `disp` (6 per node: end i, interior nodes, end j; the interior nodes are written). `u` are the
-/// local end displacements, `xm` the chain's interior rows of `x` (group coordinates).
-fn interior_displacements(data: &[f64], parts: usize, u: &[f64; 12], xm: &[f64], disp: &mut [f64]) {
-    let (mut d_off, mut x_off) = (0, 0);
-    for dofs in GROUPS {
-        let (l, g) = (dofs.len(), dofs.len() * (parts - 1));
-        let (linv, e) = data[d_off..d_off + group_len(l, parts)].split_at(g * g);
-        let xg = &xm[x_off..x_off + g];
-        let mut ue = [0.0; 4];
-        for (k, &d) in dofs.iter().enumerate() {
-            ue[k] = u[d];
-            ue[l + k] = u[6 + d];
-        }
-        for r in 0..g {
-            let mut v = 0.0;
-            for c in r..g {
-                v += linv[c * g + r] * xg[c];
-            }
-            for k in 0..2 * l {
-                v -= e[r * 2 * l + k] * ue[k];
-            }
-            disp[6 * (r / l + 1) + dofs[r % l]] = v;
-        }
-        d_off += group_len(l, parts);
-        x_off += g;
-    }
 }
 
 /// `y = L x` for a row-major lower-triangular `g x g` matrix.
@@ -475,13 +508,13 @@ fn cholesky_inverse(a: &[f64], g: usize) -> Option<Vec<f64>> {
 
 /// Work vectors of [`Subdivided::apply`], allocated once per analysis.
 struct Scratch {
-    /// End DOFs of every column of a block.
+    /// End DOFs.
     ends: Vec<f64>,
 }
 
 impl Scratch {
-    fn new(sub: &Subdivided, p: usize) -> Self {
-        Scratch { ends: vec![0.0; sub.n_end * p] }
+    fn new(sub: &Subdivided) -> Self {
+        Scratch { ends: vec![0.0; sub.n_end] }
     }
 }
 
@@ -512,17 +545,12 @@ impl PreparedFrame {
         let axial: Vec<f64> = static_result.member_forces.iter().map(|f| f[6]).collect();
         let sub = Subdivided::new(self, &axial, opts.subdivisions)?;
         let n = sub.n();
-        let p = BLOCK.min(n.max(1));
-        // start: W^-1 P for a fixed pseudo-random P (the K-normalised K^-1 P of the unsymmetric form)
-        let mut start = start_vector(n * p);
-        sub.w_inv(&mut start, p);
-        let mut scratch = Scratch::new(&sub, p);
-        let mut result = block_lanczos(
-            start,
-            p,
-            |x: &[f64], y: &mut [f64]| sub.apply(opts.torsion, x, y, p, &mut scratch),
-            opts.modes,
-        );
+        // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric form)
+        let mut start = start_vector(n);
+        sub.w_inv(&mut start, 1);
+        let mut scratch = Scratch::new(&sub);
+        let mut result =
+            lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(opts.torsion, x, y, &mut scratch), opts.modes);
         sub.w_inv_t(&mut result.vectors, result.mu.len());
         let n_interior = sub.n_chains * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result
@@ -583,177 +611,86 @@ struct Lanczos {
     mu: Vec<f64>,
     /// Their (unit) eigenvectors, the columns of a column-major `n x mu.len()` block.
     vectors: Vec<f64>,
-    /// Operator applications (Lanczos vectors: block steps times the block size).
     steps: usize,
     /// Whether any positive eigenvalue was seen (false: no compression anywhere).
     any_positive: bool,
 }
 
-/// One step of a xorshift generator: values in [-0.5, 0.5).
-fn xorshift(s: &mut u64) -> f64 {
-    *s ^= *s << 13;
-    *s ^= *s >> 7;
-    *s ^= *s << 17;
-    (*s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-}
-
 /// A deterministic start vector (xorshift; values in [-0.5, 0.5)).
 fn start_vector(n: usize) -> Vec<f64> {
     let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
-    (0..n).map(|_| xorshift(&mut s)).collect()
+    (0..n)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect()
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// `c = Q^T v`, `v -= Q c` for the `k` columns of the column-major basis `q` (`n` rows): one
-/// classical Gram-Schmidt pass of the block `v` (`n x p`); `c` is `k x p`, column major.
-fn gram_schmidt_pass(q: &[f64], n: usize, k: usize, v: &mut [f64], p: usize, c: &mut [f64]) {
-    if k == 0 {
-        return;
-    }
-    let qm = MatRef::from_column_major_slice(&q[..n * k], n, k);
-    let cm = MatMut::from_column_major_slice_mut(&mut c[..k * p], k, p);
-    matmul(cm, Accum::Replace, qm.transpose(), MatRef::from_column_major_slice(&v[..n * p], n, p), 1.0, Par::Seq);
-    let cr = MatRef::from_column_major_slice(&c[..k * p], k, p);
-    matmul(MatMut::from_column_major_slice_mut(&mut v[..n * p], n, p), Accum::Add, qm, cr, -1.0, Par::Seq);
-}
-
-/// Appends the orthonormalised columns of the `n x p` block `r` to the basis `q` (column major,
-/// orthonormal columns or zero ones) and returns the upper-triangular `p x p` `B` (column major)
-/// of `r = Q_new B + (components along the old basis)`: the QR step of block Lanczos, with full
-/// reorthogonalisation by classical Gram-Schmidt (a block pass against the old basis, then per
-/// column against the whole basis, repeated while a pass removes more than half the norm: Kahan's
-/// "twice is enough"). A column left with a norm `<= tol` is deflated (Grimes, Lewis & Simon,
-/// *A shifted block Lanczos algorithm for solving sparse symmetric generalized eigenproblems*,
-/// SIAM J. Matrix Anal. Appl. 15 (1994), sec. 3): its diagonal in `B` is 0 and its basis column is
-/// a pseudo-random vector orthogonalised against the basis, or zero when the basis already spans
-/// the space (a zero column only adds a zero eigenvalue to the block-tridiagonal matrix).
-fn extend_basis(q: &mut Vec<f64>, n: usize, r: &mut [f64], p: usize, tol: f64, rng: &mut u64) -> Vec<f64> {
-    let k0 = q.len() / n;
-    let mut b = vec![0.0; p * p];
-    let mut c = vec![0.0; (k0 + p) * p];
-    let before: Vec<f64> = r.chunks_exact(n).map(|v| dot(v, v)).collect();
-    gram_schmidt_pass(q, n, k0, r, p, &mut c);
-    for (k, v) in r.chunks_exact_mut(n).enumerate() {
-        // against the new columns so far, then further passes against everything
-        let mut prev = before[k];
-        for pass in 0..4 {
-            let k_all = q.len() / n;
-            let from = if pass == 0 { k0 } else { 0 };
-            let cols = &q[from * n..k_all * n];
-            gram_schmidt_pass(cols, n, k_all - from, v, 1, &mut c);
-            for i in 0..k {
-                b[k * p + i] += c[k0 - from + i];
-            }
-            let now = dot(v, v);
-            if now > 0.5 * prev || pass == 3 {
-                break;
-            }
-            prev = now;
-        }
-        let norm = dot(v, v).sqrt();
-        if norm > tol {
-            b[k * p + k] = norm;
-            q.extend(v.iter().map(|x| x / norm));
-            continue;
-        }
-        // deflation: a pseudo-random replacement, orthogonal to the basis
-        v.iter_mut().for_each(|x| *x = xorshift(rng));
-        let initial = dot(v, v);
-        let mut prev = initial;
-        for _ in 0..4 {
-            let k_all = q.len() / n;
-            gram_schmidt_pass(q, n, k_all, v, 1, &mut c);
-            let now = dot(v, v);
-            if now > 0.5 * prev {
-                break;
-            }
-            prev = now;
-        }
-        let norm = dot(v, v).sqrt();
-        if norm > 1e-10 * initial.sqrt() {
-            q.extend(v.iter().map(|x| x / norm));
-        } else {
-            q.extend(std::iter::repeat(0.0).take(n));
-        }
-    }
-    b
-}
-
-/// Block Lanczos with full reorthogonalisation on the symmetric operator `apply` (`Y = A X` for
-/// column-major `n x p` blocks), from the `p` columns of `start` (any scale): the block
-/// three-term recurrence `A Q_j = Q_{j-1} B_{j-1}^T + Q_j A_j + Q_{j+1} B_j` of Golub & Underwood,
-/// *The block Lanczos method for computing eigenvalues*, in Mathematical Software III (1977), with
-/// the QR, deflation and convergence test of Grimes, Lewis & Simon (1994, see [`extend_basis`]).
-/// The Ritz values are the eigenvalues of the block-tridiagonal `T` (diagonal blocks `A_j`,
-/// off-diagonal `B_j`); a Ritz pair `(theta, s)` has residual norm `|B_m s_m|`, `s_m` the last
-/// `p` entries of `s`. A block serves `p` vectors per pass over the operator's data, and finds
-/// eigenvalues of multiplicity up to `p`.
-fn block_lanczos(start: Vec<f64>, p: usize, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
+/// Lanczos with full reorthogonalisation on the symmetric operator `apply` (`y = A x`), from
+/// `start` (any scale).
+fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
+    let n = start.len();
     let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
-    let n = start.len().checked_div(p).unwrap_or(0);
-    let start_norm = start.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    if wanted == 0 || n == 0 || start_norm.is_nan() || start_norm <= 0.0 || !start_norm.is_finite() {
+    let start_norm = dot(&start, &start).sqrt();
+    if wanted == 0 || n == 0 || start_norm.is_nan() || start_norm <= 0.0 {
         return out;
     }
-    // most basis columns (the dimension of T); the basis never exceeds n independent columns
-    let cap = 40 + 12 * wanted;
-    let mut q: Vec<f64> = Vec::with_capacity(n * (cap + p).min(66));
-    let mut rng: u64 = 0x2545_F491_4F6C_DD1D;
-    let mut r = start;
-    extend_basis(&mut q, n, &mut r, p, 1e-12 * start_norm * (n as f64).sqrt(), &mut rng);
-    let (mut a_blocks, mut b_blocks) = (Vec::<Vec<f64>>::new(), Vec::<Vec<f64>>::new());
-    let mut a_norm = 0.0f64;
+    let m_max = n.min(40 + 12 * wanted);
+    // Lanczos vectors as the columns of a column-major n x m block (for the Gram-Schmidt GEMVs)
+    let mut q: Vec<f64> = Vec::with_capacity(n * m_max.min(64));
+    let col = |i: usize| i * n..(i + 1) * n;
+    let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
+    q.extend(start.iter().map(|v| v / start_norm));
+    let mut r = vec![0.0; n];
+    let mut coef = vec![0.0; m_max];
     loop {
-        let cols = q.len() / n;
-        let j0 = cols - p;
-        apply(&q[j0 * n..cols * n], &mut r);
-        out.steps += p;
-        let qj = MatRef::from_column_major_slice(&q[j0 * n..cols * n], n, p);
-        let mut a = vec![0.0; p * p];
-        let am = MatMut::from_column_major_slice_mut(&mut a, p, p);
-        matmul(am, Accum::Replace, qj.transpose(), MatRef::from_column_major_slice(&r, n, p), 1.0, Par::Seq);
-        for i in 0..p {
-            for k in 0..i {
-                let v = 0.5 * (a[i * p + k] + a[k * p + i]);
-                a[i * p + k] = v;
-                a[k * p + i] = v;
+        let m = q.len() / n;
+        let j = m - 1;
+        apply(&q[col(j)], &mut r);
+        out.steps += 1;
+        alpha.push(dot(&q[col(j)], &r));
+        // three-term recurrence, then full reorthogonalisation (classical Gram-Schmidt; a second
+        // pass only when the first removed much, Kahan's "twice is enough")
+        let a = alpha[j];
+        r.iter_mut().zip(&q[col(j)]).for_each(|(x, y)| *x -= a * y);
+        if j > 0 {
+            let bp = beta[j - 1];
+            r.iter_mut().zip(&q[col(j - 1)]).for_each(|(x, y)| *x -= bp * y);
+        }
+        let qm = MatRef::from_column_major_slice(&q, n, m);
+        for _ in 0..2 {
+            let before = dot(&r, &r);
+            let c = MatMut::from_column_major_slice_mut(&mut coef[..m], m, 1);
+            matmul(c, Accum::Replace, qm.transpose(), MatRef::from_column_major_slice(&r, n, 1), 1.0, Par::Seq);
+            let c = MatRef::from_column_major_slice(&coef[..m], m, 1);
+            matmul(MatMut::from_column_major_slice_mut(&mut r, n, 1), Accum::Add, qm, c, -1.0, Par::Seq);
+            if dot(&r, &r) > 0.5 * before {
+                break;
             }
         }
-        a_norm = a.iter().fold(a_norm, |m, v| m.max(v.abs()));
-        // three-term recurrence, then the QR of the remainder with full reorthogonalisation
-        let rm = MatMut::from_column_major_slice_mut(&mut r, n, p);
-        matmul(rm, Accum::Add, qj, MatRef::from_column_major_slice(&a, p, p), -1.0, Par::Seq);
-        if let Some(bp) = b_blocks.last() {
-            let qp = MatRef::from_column_major_slice(&q[(j0 - p) * n..j0 * n], n, p);
-            let bt = MatRef::from_column_major_slice(bp, p, p).transpose();
-            matmul(MatMut::from_column_major_slice_mut(&mut r, n, p), Accum::Add, qp, bt, -1.0, Par::Seq);
-        }
-        a_blocks.push(a);
-        let b = extend_basis(&mut q, n, &mut r, p, 1e-12 * a_norm, &mut rng);
-        let breakdown = q[cols * n..].iter().all(|&v| v == 0.0);
-        let exhausted = breakdown || cols + p > cap;
-        if cols >= (2 * wanted + 10).min(cap) || exhausted {
-            let mut t = DMatrix::<f64>::zeros(cols, cols);
-            for (j, a) in a_blocks.iter().enumerate() {
-                for i in 0..p {
-                    for k in 0..p {
-                        t[(j * p + i, j * p + k)] = a[k * p + i];
-                    }
-                }
-            }
-            for (j, bj) in b_blocks.iter().enumerate() {
-                for i in 0..p {
-                    for k in 0..p {
-                        t[((j + 1) * p + i, j * p + k)] = bj[k * p + i];
-                        t[(j * p + k, (j + 1) * p + i)] = bj[k * p + i];
-                    }
+        let b = dot(&r, &r).sqrt();
+        let breakdown = b.is_nan() || b <= 1e-12 * alpha.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        // every step once the basis is large enough: a check (a small dense eigenproblem) costs far
+        // less than a step
+        let check = m >= (2 * wanted + 10).min(m_max) || breakdown;
+        if check {
+            let mut t = DMatrix::<f64>::zeros(m, m);
+            for i in 0..m {
+                t[(i, i)] = alpha[i];
+                if i + 1 < m {
+                    t[(i, i + 1)] = beta[i];
+                    t[(i + 1, i)] = beta[i];
                 }
             }
             let eig = SymmetricEigen::new(t);
-            let mut order: Vec<usize> = (0..cols).collect();
+            let mut order: Vec<usize> = (0..m).collect();
             order.sort_by(|&a, &c| eig.eigenvalues[c].total_cmp(&eig.eigenvalues[a]).then(a.cmp(&c)));
             let scale = eig.eigenvalues.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
             // round-off makes a tension-only Kg show tiny positive mu: ignore those below 1e-10 of the spectrum
@@ -764,39 +701,27 @@ fn block_lanczos(start: Vec<f64>, p: usize, mut apply: impl FnMut(&[f64], &mut [
                 .iter()
                 .map(|&i| {
                     let mu = eig.eigenvalues[i];
-                    // residual |B_m s_m|
-                    let res2: f64 = (0..p)
-                        .map(|row| {
-                            (row..p).map(|k| b[k * p + row] * eig.eigenvectors[(cols - p + k, i)]).sum::<f64>().powi(2)
-                        })
-                        .sum();
-                    breakdown || res2.sqrt() <= 1e-5 * mu
+                    breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-5 * mu
                 })
                 .collect();
+            let exhausted = breakdown || m == m_max;
             let done = (take.len() == wanted && converged.iter().all(|&c| c)) || exhausted;
             if done {
+                // the converged leading Ritz vectors Q S in one product
                 let k = converged.iter().take_while(|&&c| c).count();
-                // Ritz vectors Q S in one product
-                let mut s = vec![0.0; cols * k];
-                for (sc, &i) in s.chunks_exact_mut(cols).zip(&take[..k]) {
+                let mut s = vec![0.0; m * k];
+                for (sc, &i) in s.chunks_exact_mut(m).zip(&take[..k]) {
                     sc.iter_mut().enumerate().for_each(|(l, v)| *v = eig.eigenvectors[(l, i)]);
                     out.mu.push(eig.eigenvalues[i]);
                 }
                 out.vectors = vec![0.0; n * k];
-                if k > 0 {
-                    matmul(
-                        MatMut::from_column_major_slice_mut(&mut out.vectors, n, k),
-                        Accum::Replace,
-                        MatRef::from_column_major_slice(&q[..n * cols], n, cols),
-                        MatRef::from_column_major_slice(&s, cols, k),
-                        1.0,
-                        Par::Seq,
-                    );
-                }
+                let v = MatMut::from_column_major_slice_mut(&mut out.vectors, n, k);
+                matmul(v, Accum::Replace, qm, MatRef::from_column_major_slice(&s, m, k), 1.0, Par::Seq);
                 return out;
             }
         }
-        b_blocks.push(b);
+        beta.push(b);
+        q.extend(r.iter().map(|v| v / b));
     }
 }
 
@@ -807,8 +732,9 @@ mod tests {
     /// A symmetric `n x n` matrix with the given eigenvalues (the rest spread over [-1, 0.5]) and
     /// pseudo-random eigenvectors; column major.
     fn test_matrix(n: usize, top: &[f64]) -> DMatrix<f64> {
-        let mut s = 0x1234_5678_9ABC_DEF1;
-        let m = DMatrix::from_fn(n, n, |_, _| xorshift(&mut s));
+        // (not the start vector's values: those would make it an eigenvector)
+        let values = start_vector(n * n + 1);
+        let m = DMatrix::from_column_slice(n, n, &values[1..]);
         let q = m.qr().q();
         let d = DMatrix::from_fn(n, n, |i, j| {
             if i != j {
@@ -823,14 +749,12 @@ mod tests {
         (&a + a.transpose()) * 0.5
     }
 
-    fn run(a: &DMatrix<f64>, p: usize, wanted: usize) -> Lanczos {
+    fn run(a: &DMatrix<f64>, wanted: usize) -> Lanczos {
         let n = a.nrows();
-        let start = start_vector(n * p);
-        block_lanczos(
-            start,
-            p,
+        lanczos(
+            start_vector(n),
             |x: &[f64], y: &mut [f64]| {
-                let x = DMatrix::from_column_slice(n, p, x);
+                let x = DMatrix::from_column_slice(n, 1, x);
                 y.copy_from_slice((a * x).as_slice());
             },
             wanted,
@@ -854,26 +778,20 @@ mod tests {
     }
 
     #[test]
-    fn block_lanczos_finds_the_largest_eigenvalues() {
+    fn lanczos_finds_the_largest_eigenvalues() {
         let distinct = test_matrix(150, &[5.0, 4.0, 3.0, 2.5, 2.0, 1.8, 1.7]);
-        for p in [1, 2, 3] {
-            check(&distinct, &run(&distinct, p, 6), 6);
-        }
-        // exactly repeated eigenvalues: a block of p finds up to p copies
-        let double = test_matrix(150, &[5.0, 4.0, 4.0, 3.0, 2.5, 2.5, 1.7]);
-        check(&double, &run(&double, 2, 6), 6);
-        let triple = test_matrix(150, &[5.0, 4.0, 4.0, 3.0, 3.0, 3.0, 1.7]);
-        check(&triple, &run(&triple, 3, 6), 6);
-        // fewer positive eigenvalues than wanted, and a space smaller than the block basis cap
+        check(&distinct, &run(&distinct, 6), 6);
+        // a close pair
+        let close = test_matrix(150, &[5.0, 4.0, 3.0001, 3.0, 2.0, 1.8, 1.7]);
+        check(&close, &run(&close, 6), 6);
+        // fewer positive eigenvalues than wanted, and a space smaller than the basis cap
         let small = test_matrix(7, &[2.0, 1.0]);
-        for p in [1, 2, 3] {
-            let got = run(&small, p, 6);
-            check(&small, &got, 6);
-            assert!(got.any_positive);
-        }
+        let got = run(&small, 6);
+        check(&small, &got, 6);
+        assert!(got.any_positive);
         // no positive eigenvalue at all
         let negative = -DMatrix::<f64>::identity(20, 20);
-        let got = run(&negative, 2, 3);
+        let got = run(&negative, 3);
         assert!(got.mu.is_empty() && !got.any_positive);
     }
 
