@@ -430,6 +430,7 @@ fn group_len(l: usize, parts: usize) -> usize {
 }
 
 /// `y = L x` for a row-major lower-triangular `g x g` matrix.
+#[inline(always)]
 fn lower_mat_vec(lower: &[f64], g: usize, x: &[f64], y: &mut [f64]) {
     for (r, yr) in y.iter_mut().enumerate().take(g) {
         *yr = (0..=r).map(|c| lower[r * g + c] * x[c]).sum();
@@ -443,7 +444,7 @@ fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>) -> bo
     let l = dofs.len();
     let g = l * (parts - 1);
     // interior block: node t is the second node of sub-element t and the first of t + 1
-    let mut a = vec![0.0; g * g];
+    let mut a = [0.0; GROUP_MAX * GROUP_MAX];
     for t in 0..parts - 1 {
         for (i, &di) in dofs.iter().enumerate() {
             for (j, &dj) in dofs.iter().enumerate() {
@@ -456,38 +457,47 @@ fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>) -> bo
         }
     }
     // K_me: the first interior node couples to end i, the last to end j
-    let mut kme = vec![0.0; g * 2 * l];
+    let mut kme = [0.0; GROUP_MAX * 4];
     for (i, &di) in dofs.iter().enumerate() {
         for (j, &dj) in dofs.iter().enumerate() {
             kme[i * 2 * l + j] += k[6 + di][dj];
             kme[(g - l + i) * 2 * l + l + j] += k[di][6 + dj];
         }
     }
-    let Some(linv) = cholesky_inverse(&a, g) else { return false };
+    let mut linv = [0.0; GROUP_MAX * GROUP_MAX];
+    if !cholesky_inverse(&a[..g * g], g, &mut linv[..g * g]) {
+        return false;
+    }
     // E = L^-T L^-1 K_me
-    let mut e = vec![0.0; g * 2 * l];
+    let mut e = [0.0; GROUP_MAX * 4];
     for col in 0..2 * l {
-        let w: Vec<f64> = (0..g).map(|r| (0..=r).map(|c| linv[r * g + c] * kme[c * 2 * l + col]).sum()).collect();
+        let mut w = [0.0; GROUP_MAX];
+        for (r, wr) in w[..g].iter_mut().enumerate() {
+            *wr = (0..=r).map(|c| linv[r * g + c] * kme[c * 2 * l + col]).sum();
+        }
         for r in 0..g {
             e[r * 2 * l + col] = (r..g).map(|c| linv[c * g + r] * w[c]).sum();
         }
     }
-    if !e.iter().all(|v| v.is_finite()) {
+    if !e[..g * 2 * l].iter().all(|v| v.is_finite()) {
         return false;
     }
-    out.extend(linv);
-    out.extend(e);
+    out.extend_from_slice(&linv[..g * g]);
+    out.extend_from_slice(&e[..g * 2 * l]);
     true
 }
 
-/// `L^-1` (row major) of the Cholesky factor `A = L L^T` of a symmetric `g x g` matrix (row
-/// major); `None` when `A` is not positive definite.
-fn cholesky_inverse(a: &[f64], g: usize) -> Option<Vec<f64>> {
-    let mut lo = vec![0.0; g * g];
+/// Most interior DOFs of one group of a chain (bending: 2 per interior node).
+const GROUP_MAX: usize = 2 * (MAX_SUBDIVISIONS - 1);
+
+/// `inv = L^-1` (row major) of the Cholesky factor `A = L L^T` of a symmetric `g x g` matrix (row
+/// major, `g <= GROUP_MAX`); false when `A` is not positive definite.
+fn cholesky_inverse(a: &[f64], g: usize, inv: &mut [f64]) -> bool {
+    let mut lo = [0.0; GROUP_MAX * GROUP_MAX];
     for j in 0..g {
         let d = a[j * g + j] - (0..j).map(|c| lo[j * g + c] * lo[j * g + c]).sum::<f64>();
         if !(d > 0.0 && d.is_finite()) {
-            return None;
+            return false;
         }
         let d = d.sqrt();
         lo[j * g + j] = d;
@@ -496,14 +506,14 @@ fn cholesky_inverse(a: &[f64], g: usize) -> Option<Vec<f64>> {
         }
     }
     // forward substitution, column by column of the identity
-    let mut inv = vec![0.0; g * g];
+    inv.iter_mut().for_each(|v| *v = 0.0);
     for col in 0..g {
         for r in col..g {
             let s: f64 = (col..r).map(|c| lo[r * g + c] * inv[c * g + col]).sum();
             inv[r * g + col] = ((if r == col { 1.0 } else { 0.0 }) - s) / lo[r * g + r];
         }
     }
-    inv.iter().all(|v| v.is_finite()).then_some(inv)
+    inv[..g * g].iter().all(|v| v.is_finite())
 }
 
 /// Work vectors of [`Subdivided::apply`], allocated once per analysis.
@@ -832,12 +842,13 @@ mod tests {
     #[test]
     fn chain_factors_invert_the_interior_block() {
         let mut chol = vec![4.0, 2.0, 2.0, 3.0];
-        let linv = cholesky_inverse(&chol, 2).unwrap();
+        let mut linv = [0.0; 4];
+        assert!(cholesky_inverse(&chol, 2, &mut linv));
         // L^-1 A L^-T = I
         let l = DMatrix::from_row_slice(2, 2, &linv);
         let a = DMatrix::from_row_slice(2, 2, &chol);
         assert!((&l * a * l.transpose() - DMatrix::identity(2, 2)).norm() < 1e-14);
         chol[3] = 0.5;
-        assert!(cholesky_inverse(&chol, 2).is_none());
+        assert!(!cholesky_inverse(&chol, 2, &mut linv));
     }
 }
