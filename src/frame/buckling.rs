@@ -626,6 +626,87 @@ struct Lanczos {
     any_positive: bool,
 }
 
+/// Whether the `wanted` largest positive Ritz values of the tridiagonal matrix (diagonal
+/// `alpha`, off-diagonal `beta`) pass the residual test `b |s_m| <= 1e-5 mu` (`b` the next
+/// off-diagonal, `s_m` the eigenvector's last component): the same test as [`lanczos`]'s, from
+/// [`tridiagonal_eigen_last_row`]; true when that fails to converge (the full check decides).
+fn ritz_converged(alpha: &[f64], beta: &[f64], b: f64, wanted: usize) -> bool {
+    let Some((theta, last)) = tridiagonal_eigen_last_row(alpha, beta) else { return true };
+    let mut order: Vec<usize> = (0..theta.len()).collect();
+    order.sort_by(|&a, &c| theta[c].total_cmp(&theta[a]).then(a.cmp(&c)));
+    let scale = theta.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
+    let positive: Vec<usize> = order.into_iter().filter(|&i| theta[i] > 1e-10 * scale).take(wanted).collect();
+    positive.len() == wanted && positive.iter().all(|&i| b * last[i].abs() <= 1e-5 * theta[i])
+}
+
+/// Eigenvalues of the symmetric tridiagonal matrix with diagonal `alpha` and off-diagonal `beta`
+/// (`alpha.len() - 1` of them used), and the last component of each unit eigenvector: the
+/// implicit-shift QL iteration (Bowdler, Martin, Reinsch & Wilkinson, *The QR and QL algorithms for
+/// symmetric matrices*, Numer. Math. 11 (1968), procedure tql2) with the rotations applied to the
+/// last row of the eigenvector matrix only, `O(m^2)`. `None` when an eigenvalue needs more than 60
+/// iterations.
+fn tridiagonal_eigen_last_row(alpha: &[f64], beta: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
+    let n = alpha.len();
+    let mut d = alpha.to_vec();
+    let mut e: Vec<f64> = (0..n).map(|i| if i + 1 < n { beta[i] } else { 0.0 }).collect();
+    let mut z = vec![0.0; n];
+    if let Some(last) = z.last_mut() {
+        *last = 1.0;
+    }
+    for l in 0..n {
+        let mut iterations = 0;
+        loop {
+            let mut m = l;
+            while m + 1 < n && e[m].abs() > f64::EPSILON * (d[m].abs() + d[m + 1].abs()) {
+                m += 1;
+            }
+            if m == l {
+                break;
+            }
+            iterations += 1;
+            if iterations > 60 {
+                return None;
+            }
+            let mut g = (d[l + 1] - d[l]) / (2.0 * e[l]);
+            // (plain square roots: hypot's overflow guard is not needed at these magnitudes, and
+            // slow)
+            let mut r = (g * g + 1.0).sqrt();
+            g = d[m] - d[l] + e[l] / (g + r.copysign(g));
+            let (mut s, mut c, mut p) = (1.0, 1.0, 0.0);
+            let mut underflow = false;
+            for i in (l..m).rev() {
+                let f = s * e[i];
+                let bb = c * e[i];
+                r = (f * f + g * g).sqrt();
+                e[i + 1] = r;
+                if r == 0.0 {
+                    d[i + 1] -= p;
+                    e[m] = 0.0;
+                    underflow = true;
+                    break;
+                }
+                s = f / r;
+                c = g / r;
+                g = d[i + 1] - p;
+                r = (d[i] - g) * s + 2.0 * c * bb;
+                p = s * r;
+                d[i + 1] = g + p;
+                g = c * r - bb;
+                let zi1 = z[i + 1];
+                z[i + 1] = s * z[i] + c * zi1;
+                z[i] = c * z[i] - s * zi1;
+            }
+            if underflow {
+                continue;
+            }
+            d[l] -= p;
+            e[l] = g;
+            e[m] = 0.0;
+        }
+    }
+    (d.iter().chain(&z).all(|v| v.is_finite())).then_some((d, z))
+}
+
 /// A deterministic start vector (xorshift; values in [-0.5, 0.5)).
 fn start_vector(n: usize) -> Vec<f64> {
     let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -721,9 +802,11 @@ fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: u
         std::mem::swap(&mut omega_prev, &mut omega);
         std::mem::swap(&mut omega, &mut omega_next);
         let breakdown = b.is_nan() || b <= 1e-12 * alpha.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        // every step once the basis is large enough: a check (a small dense eigenproblem) costs far
-        // less than a step
-        let check = m >= (2 * wanted + 10).min(m_max) || breakdown;
+        let exhausted = breakdown || m == m_max;
+        // every step once the basis is large enough, first from the eigenvalues and the last
+        // eigenvector components alone (O(m^2)); the full eigen-decomposition only when that
+        // says done
+        let check = exhausted || (m >= (2 * wanted + 10).min(m_max) && ritz_converged(&alpha, &beta, b, wanted));
         if check {
             let mut t = DMatrix::<f64>::zeros(m, m);
             for i in 0..m {
@@ -748,7 +831,6 @@ fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: u
                     breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-5 * mu
                 })
                 .collect();
-            let exhausted = breakdown || m == m_max;
             let done = (take.len() == wanted && converged.iter().all(|&c| c)) || exhausted;
             if done {
                 // the converged leading Ritz vectors Q S in one product
@@ -837,6 +919,40 @@ mod tests {
         let negative = -DMatrix::<f64>::identity(20, 20);
         let got = run(&negative, 3);
         assert!(got.mu.is_empty() && !got.any_positive);
+    }
+
+    #[test]
+    fn tridiagonal_eigenvalues_and_last_components_match_nalgebra() {
+        let values = start_vector(80);
+        for m in [1usize, 2, 5, 40] {
+            let alpha: Vec<f64> = values[..m].to_vec();
+            let mut beta: Vec<f64> = values[40..40 + m].iter().map(|v| v.abs() + 0.01).collect();
+            if m == 40 {
+                beta[10] = 0.0; // a split
+                beta[20] = 1e-300;
+            }
+            let t = DMatrix::from_fn(m, m, |i, j| {
+                if i == j {
+                    alpha[i]
+                } else if i + 1 == j {
+                    beta[i]
+                } else if j + 1 == i {
+                    beta[j]
+                } else {
+                    0.0
+                }
+            });
+            let eig = SymmetricEigen::new(t);
+            let (d, z) = tridiagonal_eigen_last_row(&alpha, &beta).unwrap();
+            let mut ours: Vec<(f64, f64)> = d.iter().zip(&z).map(|(a, b)| (*a, b.abs())).collect();
+            let mut theirs: Vec<(f64, f64)> =
+                (0..m).map(|i| (eig.eigenvalues[i], eig.eigenvectors[(m - 1, i)].abs())).collect();
+            ours.sort_by(|a, b| a.0.total_cmp(&b.0));
+            theirs.sort_by(|a, b| a.0.total_cmp(&b.0));
+            for (o, t) in ours.iter().zip(&theirs) {
+                assert!((o.0 - t.0).abs() < 1e-13 && (o.1 - t.1).abs() < 1e-10, "{m}: {o:?} vs {t:?}");
+            }
+        }
     }
 
     #[test]
