@@ -720,8 +720,17 @@ fn start_vector(n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// `a . b` in four interleaved partial sums (independent additions pipeline; fixed order).
 fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Lanczos with partial reorthogonalisation on the symmetric operator `apply` (`y = A x`), from
@@ -760,10 +769,12 @@ fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: u
         alpha.push(dot(&q[col(j)], &r));
         // three-term recurrence
         let a = alpha[j];
-        r.iter_mut().zip(&q[col(j)]).for_each(|(x, y)| *x -= a * y);
         if j > 0 {
             let bp = beta[j - 1];
-            r.iter_mut().zip(&q[col(j - 1)]).for_each(|(x, y)| *x -= bp * y);
+            let (prev, cur) = (&q[col(j - 1)], &q[col(j)]);
+            r.iter_mut().zip(cur.iter().zip(prev)).for_each(|(x, (c, p))| *x -= a * c + bp * p);
+        } else {
+            r.iter_mut().zip(&q[col(j)]).for_each(|(x, y)| *x -= a * y);
         }
         let qm = MatRef::from_column_major_slice(&q, n, m);
         let mut b = dot(&r, &r).sqrt();
@@ -847,7 +858,8 @@ fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: u
             }
         }
         beta.push(b);
-        q.extend(r.iter().map(|v| v / b));
+        let inv = 1.0 / b;
+        q.extend(r.iter().map(|v| v * inv));
     }
 }
 
