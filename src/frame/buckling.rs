@@ -742,8 +742,9 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// step. Only when an estimate exceeds `sqrt(eps)` is the vector reorthogonalised against the
 /// whole basis (classical Gram-Schmidt, a second pass only when the first removed much: Kahan's
 /// "twice is enough"), and so is the one after it. The basis stays semi-orthogonal, which keeps the
-/// Ritz values as accurate as full reorthogonalisation does (Simon, sec. 5); on the case study the
-/// largest `|q_a . q_b|` stays near 1e-10 with 4 to 8 reorthogonalisations in 34 to 41 steps.
+/// Ritz values as accurate as full reorthogonalisation does (Simon's main result); on the
+/// case-study grid and mesh and a 2,025-node grid the largest `|q_a . q_b|` stays near 1e-10, with
+/// 4 to 8 reorthogonalisations in 34 to 41 steps.
 fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
     let n = start.len();
     let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
