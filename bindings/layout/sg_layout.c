@@ -48,7 +48,7 @@ int main(void) {
 
     STRUCT(SgOptimizeParams);
     FIELD(SgOptimizeParams, struct_size);
-    FIELD(SgOptimizeParams, reserved);
+    FIELD(SgOptimizeParams, offspring);
     FIELD(SgOptimizeParams, population);
     FIELD(SgOptimizeParams, generations);
     FIELD(SgOptimizeParams, max_evaluations);

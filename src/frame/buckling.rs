@@ -30,9 +30,9 @@ use faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::Serialize;
 
-/// Largest accepted [`BucklingOptions::subdivisions`]: each member's interior block
-/// (`6 (s - 1)` square) is kept dense, so the memory grows with `s^2` per member, and the Euler load
-/// has converged long before.
+/// Largest accepted [`BucklingOptions::subdivisions`]: each member keeps dense per-group factors of
+/// its interior nodes (up to `2 (s - 1)` square), so the memory grows with `s^2` per member, and the
+/// Euler load has converged long before.
 pub(crate) const MAX_SUBDIVISIONS: usize = 8;
 
 /// Buckling analysis settings.
