@@ -545,38 +545,38 @@ fn outputs_are_written_and_read_back() {
 /// hypervolume, measured with `bench/nsga2_vs_pymoo.py` (per-seed spread in BENCHMARKS.md).
 const PYMOO_MEAN_HV: [(&str, f64); 4] = [("zdt1", 0.84873), ("zdt2", 0.49268), ("zdt3", 1.29702), ("dtlz2", 0.69657)];
 
+/// Final hypervolumes (reference 1.1) of seeds 1-5 on the benchmark `name` with the options `with(seed)`
+/// (its reference point is set here); each run must make 10,000 evaluations.
+fn five_seed_hypervolumes(name: &str, with: impl Fn(u64) -> OptimizeOptions) -> Vec<f64> {
+    let problem = benchmark(name).unwrap();
+    let n_obj = problem.objective_names().len();
+    (1..=5)
+        .map(|seed| {
+            let opts = OptimizeOptions { reference_point: Some(vec![1.1; n_obj]), ..with(seed) };
+            let result = optimize(problem.as_ref(), &opts, go).unwrap();
+            assert_eq!(result.evaluations(), 10_000, "{name} seed {seed}");
+            result.final_hypervolume().unwrap()
+        })
+        .collect()
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
 #[test]
 #[cfg_attr(debug_assertions, ignore = "the pymoo bar runs in release mode: cargo test --release --test optimize")]
 fn mean_hypervolume_matches_pymoo_at_the_same_budget() {
     for (name, pymoo) in PYMOO_MEAN_HV {
-        let problem = benchmark(name).unwrap();
-        let n_obj = problem.objective_names().len();
-        let hv: Vec<f64> = (1..=5)
-            .map(|seed| {
-                let opts = OptimizeOptions { seed, reference_point: Some(vec![1.1; n_obj]), ..Default::default() };
-                optimize(problem.as_ref(), &opts, go).unwrap().final_hypervolume().unwrap()
-            })
-            .collect();
-        let mean = hv.iter().sum::<f64>() / 5.0;
+        let hv = five_seed_hypervolumes(name, |seed| OptimizeOptions { seed, ..Default::default() });
         // Tolerance: pymoo's own per-seed spread is 0.008 (ZDT1) to 0.024 (ZDT2); the standard error of a
         // 5-seed mean is about a third of that, so 1% of the value is a fair "not worse than pymoo".
-        assert!(mean >= pymoo * 0.99, "{name}: mean HV {mean} ({hv:?}) below pymoo's {pymoo}");
+        assert!(mean(&hv) >= pymoo * 0.99, "{name}: mean HV {} ({hv:?}) below pymoo's {pymoo}", mean(&hv));
     }
     // Deb's crowded-comparison tournament (rank, then crowding) does as well on ZDT1.
-    let zdt1 = benchmark("zdt1").unwrap();
-    let mean = (1..=5)
-        .map(|seed| {
-            let opts = OptimizeOptions {
-                seed,
-                tournament: TournamentRule::RankThenCrowding,
-                reference_point: Some(vec![1.1; 2]),
-                ..Default::default()
-            };
-            optimize(zdt1.as_ref(), &opts, go).unwrap().final_hypervolume().unwrap()
-        })
-        .sum::<f64>()
-        / 5.0;
-    assert!(mean >= 0.84873 * 0.99, "rank tournament: mean HV {mean}");
+    let rank = |seed| OptimizeOptions { seed, tournament: TournamentRule::RankThenCrowding, ..Default::default() };
+    let hv = five_seed_hypervolumes("zdt1", rank);
+    assert!(mean(&hv) >= 0.84873 * 0.99, "rank tournament: mean HV {} ({hv:?})", mean(&hv));
 }
 
 /// With 20 children per generation (a smaller generation gap) and the same 10,000 evaluations, the
@@ -585,25 +585,15 @@ fn mean_hypervolume_matches_pymoo_at_the_same_budget() {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "the pymoo bar runs in release mode: cargo test --release --test optimize")]
 fn twenty_children_per_generation_beat_pymoos_default_at_the_same_budget() {
+    let twenty = |seed| OptimizeOptions {
+        seed,
+        offspring: Some(20),
+        generations: 1 + (10_000 - 100) / 20,
+        ..Default::default()
+    };
     for (name, pymoo) in PYMOO_MEAN_HV {
-        let problem = benchmark(name).unwrap();
-        let n_obj = problem.objective_names().len();
-        let hv: Vec<f64> = (1..=5)
-            .map(|seed| {
-                let opts = OptimizeOptions {
-                    seed,
-                    offspring: Some(20),
-                    generations: 1 + (10_000 - 100) / 20,
-                    reference_point: Some(vec![1.1; n_obj]),
-                    ..Default::default()
-                };
-                let result = optimize(problem.as_ref(), &opts, go).unwrap();
-                assert_eq!(result.evaluations(), 10_000);
-                result.final_hypervolume().unwrap()
-            })
-            .collect();
-        let mean = hv.iter().sum::<f64>() / 5.0;
-        assert!(mean > pymoo, "{name}: mean HV {mean} ({hv:?}) not above pymoo's {pymoo}");
+        let hv = five_seed_hypervolumes(name, twenty);
+        assert!(mean(&hv) > pymoo, "{name}: mean HV {} ({hv:?}) not above pymoo's {pymoo}", mean(&hv));
     }
 }
 
