@@ -4,7 +4,8 @@
 //! One generation: binary tournaments pick parents from the population, SBX and polynomial mutation make
 //! children, children are quantised to the gene steps, children equal to a population member or to an
 //! earlier child are discarded and mating repeats (at most 100 rounds, pymoo's `n_max_iterations`) until the
-//! offspring count ([`OptimizeOptions::offspring`], by default the population size) is reached; the children are evaluated in one parallel batch; the next population is the
+//! offspring count ([`OptimizeOptions::offspring`], by default the population size) is reached; the
+//! children are evaluated in one parallel batch; the next population is the
 //! best `population` of parents + children by constrained non-domination rank; the front that does not
 //! fit whole is thinned by crowding distance, computed once or (option [`crate::optimize::Truncation`])
 //! recomputed after each removal; ties by position, so survival is deterministic.

@@ -10,8 +10,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct OptimizeOptions {
-    /// Population size (>= 2). Odd sizes are allowed: each generation makes `population` children, the
-    /// second child of the last mating is dropped when needed (as pymoo).
+    /// Population size (>= 2). Odd sizes (and odd `offspring` counts) are allowed: the second child of
+    /// the last mating is dropped when needed (as pymoo).
     pub population: usize,
     /// Number of generations, counting the initial population as the first (pymoo's `n_gen`), so a
     /// run makes at most `population + (generations - 1) * offspring` evaluations
