@@ -77,6 +77,64 @@ pub struct BucklingResult {
     pub lanczos_steps: usize,
 }
 
+/// Evaluates `$body` with the constant `$s` equal to `$parts` (1 to [`MAX_SUBDIVISIONS`]), so that
+/// the chain kernels, generic over the subdivision count, have their loops unrolled.
+macro_rules! with_subdivisions {
+    ($parts:expr, $s:ident => $body:expr) => {
+        match $parts {
+            1 => {
+                const $s: usize = 1;
+                $body
+            }
+            2 => {
+                const $s: usize = 2;
+                $body
+            }
+            3 => {
+                const $s: usize = 3;
+                $body
+            }
+            4 => {
+                const $s: usize = 4;
+                $body
+            }
+            5 => {
+                const $s: usize = 5;
+                $body
+            }
+            6 => {
+                const $s: usize = 6;
+                $body
+            }
+            7 => {
+                const $s: usize = 7;
+                $body
+            }
+            _ => {
+                const $s: usize = MAX_SUBDIVISIONS;
+                $body
+            }
+        }
+    };
+}
+
+/// One node's six values (translation, rotation) from global to local axes (`axes` as rows).
+fn node_to_local(axes: &[[f64; 3]; 3], v: &[f64]) -> [f64; 6] {
+    std::array::from_fn(|d| {
+        let (a, w) = (axes[d % 3], &v[3 * (d / 3)..3 * (d / 3) + 3]);
+        a[0] * w[0] + a[1] * w[1] + a[2] * w[2]
+    })
+}
+
+/// One node's six local values back to global axes.
+fn node_to_global(axes: &[[f64; 3]; 3], v: &[f64]) -> [f64; 6] {
+    let [ax, ay, az] = axes;
+    std::array::from_fn(|i| {
+        let (h, c) = (i / 3, i % 3);
+        ax[c] * v[3 * h] + ay[c] * v[3 * h + 1] + az[c] * v[3 * h + 2]
+    })
+}
+
 /// The subdivided model seen from the prepared (unsubdivided) one.
 ///
 /// Each beam member of length `L` becomes a chain of `s` identical elements of length `L / s`
@@ -182,67 +240,57 @@ impl<'a> Subdivided<'a> {
     /// interior rows of `z` global node values (6 per interior node, chain by chain), those of the
     /// result in group coordinates: `z_m <- L_g^-1 P R z_m`, `z_e <- L_S^-1 (z_e - K_em K_mm^-1 z_m)`.
     fn w_inv(&self, z: &mut [f64], p: usize) {
-        let (n, m, ne) = (self.n(), self.interior_len(), self.n_end);
+        let (n, ne) = (self.n(), self.n_end);
         if n == 0 {
             return;
         }
-        let mut copy = vec![0.0; m];
+        with_subdivisions!(self.parts, S => self.w_inv_chains::<S>(z, p));
+        self.frame.factor.half_solve_block(z, ne, p, n);
+    }
+
+    /// The chain part of [`Subdivided::w_inv`] for `S = parts`: per chain, its interior rows
+    /// rotated to local axes, then [`interior_forces`].
+    fn w_inv_chains<const S: usize>(&self, z: &mut [f64], p: usize) {
+        let (n, m, ne) = (self.n(), self.interior_len(), self.n_end);
+        let mut forces = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
         for zc in z.chunks_exact_mut(n).take(p) {
             let (ze, zm) = zc.split_at_mut(ne);
             for mem in &self.members {
                 let Some(c) = mem.chain else { continue };
                 let (data, first) = self.chain(c);
                 let y = &mut zm[first - ne..first - ne + m];
-                // to local axes (R), then grouped (P)
-                let [ax, ay, az] = mem.sub.axes;
-                let mut x_off = 0;
-                for dofs in GROUPS {
-                    let l = dofs.len();
-                    for r in 0..l * (self.parts - 1) {
-                        let (t, d) = (r / l, dofs[r % l]);
-                        let axis = [ax, ay, az][d % 3];
-                        let v = &y[6 * t + 3 * (d / 3)..6 * t + 3 * (d / 3) + 3];
-                        copy[x_off + r] = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-                    }
-                    x_off += l * (self.parts - 1);
+                for (t, yt) in y.chunks_exact(6).enumerate() {
+                    forces[6 * t + 6..6 * t + 12].copy_from_slice(&node_to_local(&mem.sub.axes, yt));
                 }
-                // local end forces K_em K_mm^-1 z_m = E^T z_m, then to global axes
+                // f = -K_em K_mm^-1 z_m = -E^T z_m in local axes
                 let mut f = [0.0; 12];
-                let (mut d_off, mut x_off) = (0, 0);
-                for dofs in GROUPS {
-                    let (l, g) = (dofs.len(), dofs.len() * (self.parts - 1));
-                    let (linv, e) = data[d_off..d_off + group_len(l, self.parts)].split_at(g * g);
-                    let zg = &copy[x_off..x_off + g];
-                    lower_mat_vec(linv, g, zg, &mut y[x_off..x_off + g]);
-                    for (r, &zr) in zg.iter().enumerate() {
-                        for (k, &d) in dofs.iter().enumerate() {
-                            f[d] += e[r * 2 * l + k] * zr;
-                            f[6 + d] += e[r * 2 * l + l + k] * zr;
-                        }
-                    }
-                    d_off += group_len(l, self.parts);
-                    x_off += g;
-                }
+                interior_forces::<S>(data, &forces, y, &mut f);
                 let f = mem.sub.to_global(&f);
                 for (q, &eq) in mem.ends.iter().enumerate() {
                     if eq != RESTRAINED {
-                        ze[eq as usize] -= f[q];
+                        ze[eq as usize] += f[q];
                     }
                 }
             }
         }
-        self.frame.factor.half_solve_block(z, ne, p, n);
     }
 
     /// `X = W^-T X` in place for the `p` columns of the column-major `n x p` block `x`, the
     /// interior rows returned as global node displacements (6 per interior node, chain by chain):
     /// `x_e <- L_S^-T x_e`, `x_m <- L_m^-T x_m - K_mm^-1 K_me x_e`.
     fn w_inv_t(&self, x: &mut [f64], p: usize) {
-        let (n, m, ne) = (self.n(), self.interior_len(), self.n_end);
+        let (n, ne) = (self.n(), self.n_end);
         if n == 0 {
             return;
         }
         self.frame.factor.half_solve_transpose_block(x, ne, p, n);
+        with_subdivisions!(self.parts, S => self.w_inv_t_chains::<S>(x, p));
+    }
+
+    /// The chain part of [`Subdivided::w_inv_t`] for `S = parts`: per chain,
+    /// [`interior_displacements`] rotated back to global axes.
+    fn w_inv_t_chains<const S: usize>(&self, x: &mut [f64], p: usize) {
+        let (n, m, ne) = (self.n(), self.interior_len(), self.n_end);
         let mut disp = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
         for xc in x.chunks_exact_mut(n).take(p) {
             let (xe, xm) = xc.split_at_mut(ne);
@@ -250,19 +298,10 @@ impl<'a> Subdivided<'a> {
                 let Some(c) = mem.chain else { continue };
                 let (data, first) = self.chain(c);
                 let u = mem.sub.to_local(&gather(xe, &mem.ends));
-                let nn = self.parts + 1;
-                disp[..6].copy_from_slice(&u[..6]);
-                disp[6 * nn - 6..6 * nn].copy_from_slice(&u[6..]);
                 let y = &mut xm[first - ne..first - ne + m];
-                interior_displacements_dyn(data, self.parts, &u, y, &mut disp);
+                interior_displacements::<S>(data, &u, y, &mut disp);
                 for (t, yt) in y.chunks_exact_mut(6).enumerate() {
-                    let d: [f64; 6] = disp[6 * t + 6..6 * t + 12].try_into().expect("6 entries");
-                    let [ax, ay, az] = mem.sub.axes;
-                    for h in 0..2 {
-                        for c in 0..3 {
-                            yt[3 * h + c] = ax[c] * d[3 * h] + ay[c] * d[3 * h + 1] + az[c] * d[3 * h + 2];
-                        }
-                    }
+                    yt.copy_from_slice(&node_to_global(&mem.sub.axes, &disp[6 * t + 6..6 * t + 12]));
                 }
             }
         }
@@ -278,16 +317,7 @@ impl<'a> Subdivided<'a> {
         ve.copy_from_slice(&x[..ne]);
         self.frame.factor.half_solve_transpose_block(ve, ne, 1, ne);
         y[..ne].iter_mut().for_each(|v| *v = 0.0);
-        match self.parts {
-            1 => self.member_pass::<1>(torsion, x, y, ve),
-            2 => self.member_pass::<2>(torsion, x, y, ve),
-            3 => self.member_pass::<3>(torsion, x, y, ve),
-            4 => self.member_pass::<4>(torsion, x, y, ve),
-            5 => self.member_pass::<5>(torsion, x, y, ve),
-            6 => self.member_pass::<6>(torsion, x, y, ve),
-            7 => self.member_pass::<7>(torsion, x, y, ve),
-            _ => self.member_pass::<MAX_SUBDIVISIONS>(torsion, x, y, ve),
-        }
+        with_subdivisions!(self.parts, S => self.member_pass::<S>(torsion, x, y, ve));
         self.frame.factor.half_solve_block(y, ne, 1, n);
     }
 
@@ -341,19 +371,6 @@ fn interior_displacements<const S: usize>(data: &[f64], u: &[f64; 12], xm: &[f64
     group_displacements::<S, 1>(&data[d1..2 * d1], [3], u, &xm[x1..2 * x1], disp);
     group_displacements::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], u, &xm[2 * x1..2 * x1 + x2], disp);
     group_displacements::<S, 2>(&data[2 * d1 + d2..], [2, 4], u, &xm[2 * x1 + x2..], disp);
-}
-
-/// [`interior_displacements`] for a `parts` known at run time (2 to [`MAX_SUBDIVISIONS`]).
-fn interior_displacements_dyn(data: &[f64], parts: usize, u: &[f64; 12], xm: &[f64], disp: &mut [f64]) {
-    match parts {
-        2 => interior_displacements::<2>(data, u, xm, disp),
-        3 => interior_displacements::<3>(data, u, xm, disp),
-        4 => interior_displacements::<4>(data, u, xm, disp),
-        5 => interior_displacements::<5>(data, u, xm, disp),
-        6 => interior_displacements::<6>(data, u, xm, disp),
-        7 => interior_displacements::<7>(data, u, xm, disp),
-        _ => interior_displacements::<MAX_SUBDIVISIONS>(data, u, xm, disp),
-    }
 }
 
 /// One group's part of [`interior_displacements`]: `L` DOFs per node, `dofs` their indices.
