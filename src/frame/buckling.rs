@@ -643,17 +643,28 @@ struct Lanczos {
     any_positive: bool,
 }
 
-/// Whether the `wanted` largest positive Ritz values of the tridiagonal matrix (diagonal
-/// `alpha`, off-diagonal `beta`) pass the residual test `b |s_m| <= 1e-5 mu` (`b` the next
-/// off-diagonal, `s_m` the eigenvector's last component): the same test as [`lanczos`]'s, from
-/// [`tridiagonal_eigen_last_row`]; true when that fails to converge (the full check decides).
-fn ritz_converged(alpha: &[f64], beta: &[f64], b: f64, wanted: usize) -> bool {
-    let Some((theta, last)) = tridiagonal_eigen_last_row(alpha, beta) else { return true };
+/// The Ritz values to accept from the eigenvalues `theta` of the Lanczos tridiagonal matrix: the
+/// `wanted` largest positive ones (positive values below 1e-10 of the spectrum are round-off, as a
+/// tension-only Kg shows), descending, each with whether it passes the residual test
+/// `b |s_m| <= 1e-5 mu` (`b` the next off-diagonal, `last(i)` the last component `s_m` of
+/// eigenvector `i`); and whether any eigenvalue is positive.
+fn wanted_ritz(theta: &[f64], last: impl Fn(usize) -> f64, b: f64, wanted: usize) -> (Vec<(usize, bool)>, bool) {
     let mut order: Vec<usize> = (0..theta.len()).collect();
     order.sort_by(|&a, &c| theta[c].total_cmp(&theta[a]).then(a.cmp(&c)));
     let scale = theta.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
-    let positive: Vec<usize> = order.into_iter().filter(|&i| theta[i] > 1e-10 * scale).take(wanted).collect();
-    positive.len() == wanted && positive.iter().all(|&i| b * last[i].abs() <= 1e-5 * theta[i])
+    let mut positive = order.into_iter().filter(|&i| theta[i] > 1e-10 * scale).peekable();
+    let any_positive = positive.peek().is_some();
+    let take = positive.take(wanted).map(|i| (i, b * last(i).abs() <= 1e-5 * theta[i])).collect();
+    (take, any_positive)
+}
+
+/// Whether the `wanted` largest positive Ritz values of the tridiagonal matrix (diagonal
+/// `alpha`, off-diagonal `beta`) pass [`wanted_ritz`]'s residual test, from
+/// [`tridiagonal_eigen_last_row`]; true when that fails to converge (the full check decides).
+fn ritz_converged(alpha: &[f64], beta: &[f64], b: f64, wanted: usize) -> bool {
+    let Some((theta, last)) = tridiagonal_eigen_last_row(alpha, beta) else { return true };
+    let (take, _) = wanted_ritz(&theta, |i| last[i], b, wanted);
+    take.len() == wanted && take.iter().all(|&(_, passes)| passes)
 }
 
 /// Eigenvalues of the symmetric tridiagonal matrix with diagonal `alpha` and off-diagonal `beta`
@@ -846,20 +857,11 @@ fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: u
                 }
             }
             let eig = SymmetricEigen::new(t);
-            let mut order: Vec<usize> = (0..m).collect();
-            order.sort_by(|&a, &c| eig.eigenvalues[c].total_cmp(&eig.eigenvalues[a]).then(a.cmp(&c)));
-            let scale = eig.eigenvalues.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
-            // round-off makes a tension-only Kg show tiny positive mu: ignore those below 1e-10 of the spectrum
-            let positive: Vec<usize> = order.iter().copied().filter(|&i| eig.eigenvalues[i] > 1e-10 * scale).collect();
-            out.any_positive = !positive.is_empty();
-            let take: Vec<usize> = positive.iter().copied().take(wanted).collect();
-            let converged: Vec<bool> = take
-                .iter()
-                .map(|&i| {
-                    let mu = eig.eigenvalues[i];
-                    breakdown || b * eig.eigenvectors[(m - 1, i)].abs() <= 1e-5 * mu
-                })
-                .collect();
+            let (ritz, any_positive) =
+                wanted_ritz(eig.eigenvalues.as_slice(), |i| eig.eigenvectors[(m - 1, i)], b, wanted);
+            out.any_positive = any_positive;
+            let take: Vec<usize> = ritz.iter().map(|&(i, _)| i).collect();
+            let converged: Vec<bool> = ritz.iter().map(|&(_, passes)| breakdown || passes).collect();
             let done = (take.len() == wanted && converged.iter().all(|&c| c)) || exhausted;
             if done {
                 // the converged leading Ritz vectors Q S in one product
