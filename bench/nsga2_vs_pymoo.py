@@ -49,19 +49,30 @@ PROBLEMS = {
 }
 
 
-def run_pymoo(name, seed, population, generations, offspring, repeat):
-    problem = PROBLEMS[name]()
+def fastest(repeat, label, run_once, cpu_clock, hypervolume):
+    """Times `repeat` calls of `run_once()` (wall and `cpu_clock`); `hypervolume(result)`, computed outside the
+    timing, must be the same for every call. Returns it with the fastest wall and CPU times."""
     walls, cpus, hvs = [], [], set()
     for _ in range(repeat):
-        t0, c0 = time.perf_counter(), time.process_time()
-        algorithm = NSGA2(pop_size=population, n_offsprings=offspring)
-        res = minimize(problem, algorithm, ("n_gen", generations), seed=seed, verbose=False)
+        t0, c0 = time.perf_counter(), cpu_clock()
+        result = run_once()
         walls.append(time.perf_counter() - t0)
-        cpus.append(time.process_time() - c0)
-        hvs.add(HV(ref_point=np.full(problem.n_obj, 1.1))(res.F))
+        cpus.append(cpu_clock() - c0)
+        hvs.add(hypervolume(result))
     if len(hvs) != 1:
-        sys.exit(f"{name} seed {seed}: pymoo's repeated runs gave different hypervolumes {sorted(hvs)}")
+        sys.exit(f"{label}: repeated runs gave different hypervolumes {sorted(hvs)}")
     return hvs.pop(), min(walls), min(cpus)
+
+
+def run_pymoo(name, seed, population, generations, offspring, repeat):
+    problem = PROBLEMS[name]()
+
+    def run_once():
+        algorithm = NSGA2(pop_size=population, n_offsprings=offspring)
+        return minimize(problem, algorithm, ("n_gen", generations), seed=seed, verbose=False)
+
+    return fastest(repeat, f"pymoo {name} seed {seed}", run_once, time.process_time,
+                   lambda res: HV(ref_point=np.full(problem.n_obj, 1.1))(res.F))
 
 
 def children_cpu():
@@ -74,16 +85,9 @@ def run_shellgrid(exe, name, seed, population, generations, offspring, threads, 
            "--generations", str(generations), "--offspring", str(offspring), "--json"]
     if threads:
         cmd += ["--threads", str(threads)]
-    walls, cpus, outputs = [], [], set()
-    for _ in range(repeat):
-        t0, c0 = time.perf_counter(), children_cpu()
-        proc = subprocess.run(cmd, check=True, capture_output=True, text=True)
-        walls.append(time.perf_counter() - t0)
-        cpus.append(children_cpu() - c0)
-        outputs.add(json.loads(proc.stdout)["hypervolume"])
-    if len(outputs) != 1:
-        sys.exit(f"{name} seed {seed}: shellgrid's repeated runs gave different hypervolumes {sorted(outputs)}")
-    summary = json.loads(proc.stdout)
+    hv, wall, cpu = fastest(repeat, f"shellgrid {name} seed {seed}",
+                            lambda: subprocess.run(cmd, check=True, capture_output=True, text=True), children_cpu,
+                            lambda proc: json.loads(proc.stdout)["hypervolume"])
     with tempfile.TemporaryDirectory() as out:
         subprocess.run(cmd + ["-o", out], check=True, capture_output=True, text=True)
         with open(os.path.join(out, "pareto.csv")) as f:
@@ -91,9 +95,9 @@ def run_shellgrid(exe, name, seed, population, generations, offspring, threads, 
     n_obj = 3 if name == "dtlz2" else 2
     front = np.array([[float(r[f"f{k + 1}"]) for k in range(n_obj)] for r in rows])
     hv_check = HV(ref_point=np.full(n_obj, 1.1))(front)
-    if abs(hv_check - summary["hypervolume"]) > 1e-9:
-        sys.exit(f"{name} seed {seed}: shellgrid HV {summary['hypervolume']} but pymoo's indicator gives {hv_check}")
-    return summary["hypervolume"], min(walls), min(cpus)
+    if abs(hv_check - hv) > 1e-9:
+        sys.exit(f"{name} seed {seed}: shellgrid HV {hv} but pymoo's indicator gives {hv_check}")
+    return hv, wall, cpu
 
 
 def main():
