@@ -315,7 +315,7 @@ namespace ShellGrid
             if (population < 0 || generations < 0 || seed < 0 || maxEvaluations < 0 || offspring < 0
                 || offspring > uint.MaxValue)
             {
-                throw new ArgumentOutOfRangeException("population", "counts and the seed must be >= 0");
+                throw new ArgumentOutOfRangeException("population", "counts and the seed must be >= 0, offspring below 2^32");
             }
             SgOptimizeParams p = DefaultOptimizeParams();
             p.population = (ulong)population;
