@@ -30,6 +30,7 @@ pub mod section;
 pub mod solve;
 pub mod supports;
 pub mod svg;
+mod trisolve;
 
 pub use buckling::{BucklingOptions, BucklingResult};
 pub use element::KgTorsion;

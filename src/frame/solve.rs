@@ -5,17 +5,17 @@ use super::assemble::{DofMap, Pattern, RESTRAINED};
 use super::element::{mat_vec, Element};
 use super::model::{FrameModel, LoadCase, Member, Support};
 use super::supports::check_rigid_body_restraint;
+use super::trisolve;
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::sparse::linalg::cholesky::supernodal::SupernodalLltRef;
+use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky, SymbolicCholeskyRaw,
-    SymmetricOrdering,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
-use faer::{Conj, MatMut, Par, Side};
+use faer::{Par, Side};
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -142,8 +142,12 @@ impl Factor {
 
     /// The factor as faer's supernodal `L` (the symbolic analysis only accepts that path).
     fn supernodal(&self) -> SupernodalLltRef<'_, usize, f64> {
+        SupernodalLltRef::new(self.supernodal_symbolic(), &self.l_values)
+    }
+
+    fn supernodal_symbolic(&self) -> &SymbolicSupernodalCholesky<usize> {
         match self.symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => SupernodalLltRef::new(s, &self.l_values),
+            SymbolicCholeskyRaw::Supernodal(s) => s,
             SymbolicCholeskyRaw::Simplicial(_) => unreachable!("Factor::analyse only returns supernodal factors"),
         }
     }
@@ -155,19 +159,13 @@ impl Factor {
         for c in 0..k {
             x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
         }
-        let l = self.supernodal();
-        let mut mem = MemBuffer::new(l.symbolic().solve_in_place_scratch::<f64>(k, Par::Seq));
-        let mat = MatMut::from_column_major_slice_with_stride_mut(x, n, k, stride);
-        l.l_solve_with_conj(Conj::No, mat, Par::Seq, MemStack::new(&mut mem));
+        trisolve::forward(self.supernodal_symbolic(), &self.l_values, x, k, stride);
     }
 
     /// `X = L_K^-T X` for the `k` columns of a column-major block (see
     /// [`Factor::half_solve_block`]).
     pub fn half_solve_transpose_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
-        let l = self.supernodal();
-        let mut mem = MemBuffer::new(l.symbolic().solve_in_place_scratch::<f64>(k, Par::Seq));
-        let mat = MatMut::from_column_major_slice_with_stride_mut(x, n, k, stride);
-        l.l_transpose_solve_with_conj(Conj::No, mat, Par::Seq, MemStack::new(&mut mem));
+        trisolve::backward(self.supernodal_symbolic(), &self.l_values, x, k, stride);
         for c in 0..k {
             x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
         }
@@ -175,17 +173,9 @@ impl Factor {
 
     /// Solves `K x = rhs` in place.
     pub fn solve(&self, rhs: &mut [f64]) {
-        for (r, s) in rhs.iter_mut().zip(&self.scale) {
-            *r *= s;
-        }
         let n = rhs.len();
-        let llt = LltRef::new(&self.symbolic, &self.l_values);
-        let mut mem = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
-        let mat = MatMut::from_column_major_slice_mut(rhs, n, 1);
-        llt.solve_in_place_with_conj(Conj::No, mat, Par::Seq, MemStack::new(&mut mem));
-        for (r, s) in rhs.iter_mut().zip(&self.scale) {
-            *r *= s;
-        }
+        self.half_solve_block(rhs, n, 1, n);
+        self.half_solve_transpose_block(rhs, n, 1, n);
     }
 
     /// `y = K x` with the unscaled matrix `K = S^-1 Ks S^-1`.
