@@ -3,10 +3,13 @@
 //! lower-triangular diagonal block on top of the rows of its pattern).
 //!
 //! A solve reads the whole factor once (1.2 million values, 9.6 MB, for a 2,025-node grid), so it is
-//! memory-bound: on the reference machine a streaming read beyond L2 runs at about 20 GB/s, which
-//! puts a forward + backward pair at about 0.9 ms. These kernels reach that (faer's general ones
-//! take 1.0-1.2 ms, mostly call overhead on supernodes of 6-11 columns). Several right-hand sides
-//! are handled supernode by supernode, so the factor is read once for all of them.
+//! memory-bound: on the reference machine a streaming read beyond L2 runs at 20-24 GB/s, 0.40-0.48 ms
+//! for that factor. The forward solve here takes 0.40 ms and the backward one 0.49 ms, against
+//! 1.0-1.2 ms for faer's general pair, whose time goes mostly to call overhead on supernodes of
+//! 6-11 columns. Both work on blocks of four columns of a supernode: the forward solve updates the
+//! rows below with four columns per pass, the backward solve takes four dot products per pass (in
+//! AVX2 registers where the CPU has them). Several right-hand sides are handled supernode by
+//! supernode, so the factor is read once for all of them.
 //!
 //! Every result is independent of the CPU: the operations and their order are fixed (separate
 //! multiplies and adds, no fused multiply-add, dot products in four fixed partial sums), so the
@@ -38,11 +41,11 @@ fn supernodes<'a>(
     })
 }
 
-/// Length of the work buffer: the largest supernode's rows (its block's column) plus columns.
+/// Length of the work buffer: the rows of the largest supernode's block.
 fn work_len(symbolic: &SymbolicSupernodalCholesky<usize>) -> usize {
     let row_ptr = symbolic.col_ptr_for_row_idx();
     (0..symbolic.n_supernodes())
-        .map(|s| 2 * (symbolic.supernode_end()[s] - symbolic.supernode_begin()[s]) + row_ptr[s + 1] - row_ptr[s])
+        .map(|s| symbolic.supernode_end()[s] - symbolic.supernode_begin()[s] + row_ptr[s + 1] - row_ptr[s])
         .max()
         .unwrap_or(0)
 }
@@ -89,7 +92,7 @@ pub(crate) fn backward(
         unsafe { backward_avx2(symbolic, values, x, k, stride, &mut work) };
         return;
     }
-    backward_portable(symbolic, values, x, k, stride, &mut work);
+    backward_portable(symbolic, values, x, k, stride, &mut work, dot4);
 }
 
 fn check_block(symbolic: &SymbolicSupernodalCholesky<usize>, values: &[f64], x: &[f64], k: usize, stride: usize) {
@@ -121,7 +124,37 @@ unsafe fn backward_avx2(
     stride: usize,
     work: &mut [f64],
 ) {
-    backward_portable(symbolic, values, x, k, stride, work);
+    backward_portable(symbolic, values, x, k, stride, work, |c, b| {
+        // SAFETY: this function only runs where AVX2 is available.
+        unsafe { dot4_avx2(c, b) }
+    });
+}
+
+/// [`dot4`] in AVX2 registers, one per column: the same products and sums in the same order.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn dot4_avx2(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
+    use std::arch::x86_64::{_mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd};
+    let whole = b.len() / 4 * 4;
+    assert!(columns.iter().all(|c| c.len() == b.len()), "columns as long as b");
+    let mut acc = [_mm256_setzero_pd(); 4];
+    for r in (0..whole).step_by(4) {
+        // SAFETY: r + 4 <= whole <= b.len() = every column's length.
+        let y = unsafe { _mm256_loadu_pd(b.as_ptr().add(r)) };
+        for (a, col) in acc.iter_mut().zip(&columns) {
+            // SAFETY: as above.
+            *a = _mm256_add_pd(*a, _mm256_mul_pd(unsafe { _mm256_loadu_pd(col.as_ptr().add(r)) }, y));
+        }
+    }
+    let mut out = [0.0; 4];
+    for ((o, a), col) in out.iter_mut().zip(acc).zip(&columns) {
+        let mut lanes = [0.0; 4];
+        // SAFETY: `lanes` holds four f64.
+        unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), a) };
+        let tail: f64 = col[whole..].iter().zip(&b[whole..]).map(|(x, y)| x * y).sum();
+        *o = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail;
+    }
+    out
 }
 
 /// Forward substitution, supernode by supernode. For each column of the block, the supernode's
@@ -181,10 +214,11 @@ fn forward_portable(
     }
 }
 
-/// Backward substitution, supernodes in reverse. For each column of the block, `work` gathers
-/// `[x_top; x_pattern]`; the products of the supernode's below-diagonal rows with `x_pattern` do
-/// not depend on one another and are taken four columns per pass; the diagonal triangle then runs
-/// in sequence, last column first.
+/// Backward substitution, supernodes in reverse: the transpose of [`forward_portable`]. For each
+/// column of the block, `work` gathers `[x_top; x_pattern]`; the supernode's columns are solved
+/// in blocks of four from the last: first the dot products of the block's columns with the rows
+/// already solved below it (one pass over them for the four), then the block's own small
+/// triangle in sequence.
 #[inline(always)]
 fn backward_portable(
     symbolic: &SymbolicSupernodalCholesky<usize>,
@@ -193,30 +227,40 @@ fn backward_portable(
     k: usize,
     stride: usize,
     work: &mut [f64],
+    dot4: impl Fn([&[f64]; 4], &[f64]) -> [f64; 4],
 ) {
     for s in supernodes(symbolic, values).rev() {
         let (size, rows) = (s.size, s.size + s.pattern.len());
         let v = s.values;
-        let below = |c: usize| &v[c * rows + size..(c + 1) * rows];
+        let col = |c: usize, from: usize| &v[c * rows + from..(c + 1) * rows];
         for xc in (0..k).map(|c| c * stride) {
-            let (w, products) = work.split_at_mut(rows);
+            let w = &mut work[..rows];
             w[..size].copy_from_slice(&x[xc + s.start..xc + s.start + size]);
             for (t, &i) in w[size..].iter_mut().zip(s.pattern) {
                 *t = x[xc + i];
             }
-            let gathered = &w[size..];
-            let mut c = 0;
-            while c + 4 <= size {
-                products[c..c + 4]
-                    .copy_from_slice(&dot4([below(c), below(c + 1), below(c + 2), below(c + 3)], gathered));
-                c += 4;
-            }
-            for (c, product) in products[..size].iter_mut().enumerate().skip(c) {
-                *product = dot(below(c), gathered);
-            }
-            for c in (0..size).rev() {
-                let d = dot(&v[c * rows + c + 1..c * rows + size], &w[c + 1..size]);
-                w[c] = (w[c] - products[c] - d) * (1.0 / v[c * rows + c]);
+            let mut end = size;
+            while end > 0 {
+                let first = end.saturating_sub(4);
+                let mut products = [0.0; 4];
+                if end - first == 4 {
+                    products = dot4(
+                        [col(first, end), col(first + 1, end), col(first + 2, end), col(first + 3, end)],
+                        &w[end..],
+                    );
+                } else {
+                    for (p, c) in products.iter_mut().zip(first..end) {
+                        *p = dot(col(c, end), &w[end..]);
+                    }
+                }
+                for c in (first..end).rev() {
+                    let mut t = w[c] - products[c - first];
+                    for r in c + 1..end {
+                        t -= v[c * rows + r] * w[r];
+                    }
+                    w[c] = t * (1.0 / v[c * rows + c]);
+                }
+                end = first;
             }
             x[xc + s.start..xc + s.start + size].copy_from_slice(&w[..size]);
         }
@@ -226,23 +270,23 @@ fn backward_portable(
 /// The four dot products `columns[i] . b`, each exactly as [`dot`] would sum it.
 #[inline(always)]
 fn dot4(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
-    let mut acc = [[0.0; 4]; 4];
-    let whole = b.len() / 4 * 4;
-    for r in (0..whole).step_by(4) {
-        let y = &b[r..r + 4];
-        for (a, col) in acc.iter_mut().zip(&columns) {
-            let x = &col[r..r + 4];
-            for i in 0..4 {
-                a[i] += x[i] * y[i];
-            }
+    let [c0, c1, c2, c3] = columns;
+    let (mut a0, mut a1, mut a2, mut a3) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+    let chunks = b.chunks_exact(4).zip(c0.chunks_exact(4)).zip(c1.chunks_exact(4)).zip(c2.chunks_exact(4));
+    for ((((y, x0), x1), x2), x3) in chunks.zip(c3.chunks_exact(4)) {
+        for i in 0..4 {
+            a0[i] += x0[i] * y[i];
+            a1[i] += x1[i] * y[i];
+            a2[i] += x2[i] * y[i];
+            a3[i] += x3[i] * y[i];
         }
     }
-    let mut out = [0.0; 4];
-    for ((o, a), col) in out.iter_mut().zip(&acc).zip(&columns) {
+    let whole = b.len() / 4 * 4;
+    let finish = |a: [f64; 4], col: &[f64]| {
         let tail: f64 = col[whole..].iter().zip(&b[whole..]).map(|(x, y)| x * y).sum();
-        *o = (a[0] + a[1]) + (a[2] + a[3]) + tail;
-    }
-    out
+        (a[0] + a[1]) + (a[2] + a[3]) + tail
+    };
+    [finish(a0, c0), finish(a1, c1), finish(a2, c2), finish(a3, c3)]
 }
 
 /// `a . b` in four interleaved partial sums, a fixed order whatever the vector width.
@@ -350,6 +394,9 @@ mod tests {
         let (a, symbolic, l) = factored(60);
         let s = supernodal(&symbolic);
         assert!(s.n_supernodes() > 5, "several supernodes: {}", s.n_supernodes());
+        // both the four-column passes and the shorter last block run
+        let sizes: Vec<usize> = supernodes(s, &l).map(|sn| sn.size).collect();
+        assert!(sizes.iter().any(|&c| c > 4 && c % 4 != 0), "supernode sizes {sizes:?}");
         let n = a.nrows();
         let mut dense_l = DMatrix::<f64>::zeros(n, n);
         for sn in supernodes(s, &l) {
@@ -404,7 +451,7 @@ mod tests {
         let mut portable = block(n, 2, n);
         let mut dispatched = portable.clone();
         forward_portable(s, &l, &mut portable, 2, n, &mut work);
-        backward_portable(s, &l, &mut portable, 2, n, &mut work);
+        backward_portable(s, &l, &mut portable, 2, n, &mut work, dot4);
         forward(s, &l, &mut dispatched, 2, n);
         backward(s, &l, &mut dispatched, 2, n);
         assert_eq!(portable, dispatched);
