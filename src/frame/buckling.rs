@@ -21,7 +21,7 @@
 //! fewer steps.
 
 use super::assemble::{DofMap, RESTRAINED};
-use super::element::{Element, KgTorsion, Mat12};
+use super::element::{Element, GeometricCoefficients, KgTorsion, Mat12};
 use super::model::FrameModel;
 use super::solve::{CaseResult, PreparedFrame};
 use crate::error::{Error, Result};
@@ -179,8 +179,8 @@ const GROUPS: [&[usize]; 4] = [&[0], &[3], &[1, 5], &[2, 4]];
 struct MemberChain {
     /// One of its identical sub-elements (the member itself when it is not subdivided).
     sub: Element,
-    /// Axial force of the static load case (N, tension positive).
-    axial: f64,
+    /// Its sub-elements' geometric stiffness under the static load case's axial force.
+    kg: GeometricCoefficients,
     /// Equation numbers of the member's end nodes (`RESTRAINED` for supported DOFs).
     ends: [u32; 12],
     /// Index of its interior chain (subdivided beam members only).
@@ -188,7 +188,7 @@ struct MemberChain {
 }
 
 impl<'a> Subdivided<'a> {
-    fn new(frame: &'a PreparedFrame, axial: &[f64], parts: usize) -> Result<Self> {
+    fn new(frame: &'a PreparedFrame, axial: &[f64], parts: usize, torsion: KgTorsion) -> Result<Self> {
         let n_end = frame.dofs.n_free;
         let mut members = Vec::with_capacity(frame.elements.len());
         let mut chain_data = Vec::new();
@@ -196,7 +196,12 @@ impl<'a> Subdivided<'a> {
         for (e, &n_axial) in frame.elements.iter().zip(axial) {
             let ends = frame.dofs.element_dofs(e);
             if e.truss || parts == 1 {
-                members.push(MemberChain { sub: *e, axial: n_axial, ends, chain: None });
+                members.push(MemberChain {
+                    sub: *e,
+                    kg: e.geometric_coefficients(n_axial, torsion),
+                    ends,
+                    chain: None,
+                });
                 continue;
             }
             let sub = Element { length: e.length / parts as f64, ..*e };
@@ -210,7 +215,8 @@ impl<'a> Subdivided<'a> {
                     });
                 }
             }
-            members.push(MemberChain { sub, axial: n_axial, ends, chain: Some(n_chains) });
+            let kg = sub.geometric_coefficients(n_axial, torsion);
+            members.push(MemberChain { sub, kg, ends, chain: Some(n_chains) });
             n_chains += 1;
         }
         Ok(Subdivided { frame, parts, n_end, members, n_chains, chain_data })
@@ -311,19 +317,19 @@ impl<'a> Subdivided<'a> {
     /// between the two static half solves: per member, in its local axes, the interior rows of
     /// `W^-T x`, the element-by-element `G` product along its chain and the interior rows of
     /// `W^-1` (each member's interior rows of `G W^-T x` come from its own sub-elements only).
-    fn apply(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], scratch: &mut Scratch) {
+    fn apply(&self, x: &[f64], y: &mut [f64], scratch: &mut Scratch) {
         let (n, ne) = (self.n(), self.n_end);
         let ve = &mut scratch.ends;
         ve.copy_from_slice(&x[..ne]);
         self.frame.factor.half_solve_transpose_block(ve, ne, 1, ne);
         y[..ne].iter_mut().for_each(|v| *v = 0.0);
-        with_subdivisions!(self.parts, S => self.member_pass::<S>(torsion, x, y, ve));
+        with_subdivisions!(self.parts, S => self.member_pass::<S>(x, y, ve));
         self.frame.factor.half_solve_block(y, ne, 1, n);
     }
 
     /// The member pass of [`Subdivided::apply`] for `S = parts` (known at compile time, so the
     /// group loops unroll): `ve` are the end rows of `W^-T x`.
-    fn member_pass<const S: usize>(&self, torsion: KgTorsion, x: &[f64], y: &mut [f64], ve: &[f64]) {
+    fn member_pass<const S: usize>(&self, x: &[f64], y: &mut [f64], ve: &[f64]) {
         let ne = self.n_end;
         let m = 6 * (S - 1);
         let (ye, ym) = y.split_at_mut(ne);
@@ -341,7 +347,7 @@ impl<'a> Subdivided<'a> {
             forces[..6 * nn].iter_mut().for_each(|f| *f = 0.0);
             for t in 0..nn - 1 {
                 let d: &[f64; 12] = disp[6 * t..6 * t + 12].try_into().expect("12 entries");
-                let f = mem.sub.local_geometric_product(mem.axial, torsion, d);
+                let f = mem.kg.local_product(d);
                 forces[6 * t..6 * t + 12].iter_mut().zip(&f).for_each(|(a, b)| *a -= b);
             }
             let mut f = [0.0; 12];
@@ -570,14 +576,13 @@ impl PreparedFrame {
             ));
         }
         let axial: Vec<f64> = static_result.member_forces.iter().map(|f| f[6]).collect();
-        let sub = Subdivided::new(self, &axial, opts.subdivisions)?;
+        let sub = Subdivided::new(self, &axial, opts.subdivisions, opts.torsion)?;
         let n = sub.n();
         // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric form)
         let mut start = start_vector(n);
         sub.w_inv(&mut start, 1);
         let mut scratch = Scratch::new(&sub);
-        let mut result =
-            lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(opts.torsion, x, y, &mut scratch), opts.modes);
+        let mut result = lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(x, y, &mut scratch), opts.modes);
         sub.w_inv_t(&mut result.vectors, result.mu.len());
         let n_interior = sub.n_chains * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result

@@ -215,37 +215,23 @@ impl Element {
     /// product of [`Element::geometric_product`] before its rotations, for callers that rotate
     /// node by node).
     pub fn local_geometric_product(&self, n: f64, torsion: KgTorsion, d: &[f64; 12]) -> [f64; 12] {
+        self.geometric_coefficients(n, torsion).local_product(d)
+    }
+
+    /// The scalars of the local geometric stiffness under the axial force `n` (N), for repeated
+    /// products with [`GeometricCoefficients::local_product`] (a buckling eigen-solver applies the
+    /// same element's Kg at every step).
+    pub fn geometric_coefficients(&self, n: f64, torsion: KgTorsion) -> GeometricCoefficients {
         let l = self.length;
-        let mut f = [0.0; 12];
-        for a in 0..2 {
-            for b in 0..2 {
-                let s = if a == b { 1.0 } else { -1.0 };
-                let (ra, rb) = (6 * a, 6 * b);
-                if self.truss {
-                    f[ra + 1] += s * n / l * d[rb + 1];
-                    f[ra + 2] += s * n / l * d[rb + 2];
-                    continue;
-                }
-                let (ca, cb) = (if a == 0 { 1.0 } else { -1.0 }, if b == 0 { 1.0 } else { -1.0 });
-                let t = s * 1.2 * n / l;
-                f[ra + 1] += t * d[rb + 1];
-                f[ra + 2] += t * d[rb + 2];
-                let c = n / 10.0;
-                // translation rows, rotation columns: ca c (y z^T - z y^T)
-                f[ra + 1] += ca * c * d[rb + 5];
-                f[ra + 2] -= ca * c * d[rb + 4];
-                // rotation rows, translation columns: cb c (z y^T - y z^T)
-                f[ra + 5] += cb * c * d[rb + 1];
-                f[ra + 4] -= cb * c * d[rb + 2];
-                let r = if a == b { 2.0 * n * l / 15.0 } else { -n * l / 30.0 };
-                f[ra + 4] += r * d[rb + 4];
-                f[ra + 5] += r * d[rb + 5];
-                if torsion == KgTorsion::PolarRadius {
-                    f[ra + 3] += s * n * self.ip_over_a / l * d[rb + 3];
-                }
-            }
+        GeometricCoefficients {
+            truss: self.truss,
+            string: n / l,
+            shear: 1.2 * n / l,
+            coupling: n / 10.0,
+            rotation_near: 2.0 * n * l / 15.0,
+            rotation_far: -n * l / 30.0,
+            torsion: if torsion == KgTorsion::PolarRadius { n * self.ip_over_a / l } else { 0.0 },
         }
-        f
     }
 
     /// Global element displacements (12) to local axes.
@@ -271,6 +257,56 @@ impl Element {
             }
         }
         g
+    }
+}
+
+/// The scalars of an element's local geometric stiffness under one axial force `N` (McGuire et
+/// al. eq. 9.19, with `N` in N and `L` in m): `N / L` for a pin-ended bar, and for a beam `1.2 N / L`
+/// on the translations, `N / 10` for their coupling to the rotations, `2 N L / 15` and `-N L / 30`
+/// on the rotations at the same and the other end, `N I_p / (A L)` on the twists (0 unless
+/// [`KgTorsion::PolarRadius`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GeometricCoefficients {
+    truss: bool,
+    string: f64,
+    shear: f64,
+    coupling: f64,
+    rotation_near: f64,
+    rotation_far: f64,
+    torsion: f64,
+}
+
+impl GeometricCoefficients {
+    /// `Kg d` in local axes for local end displacements `d`.
+    pub fn local_product(&self, d: &[f64; 12]) -> [f64; 12] {
+        let mut f = [0.0; 12];
+        for a in 0..2 {
+            for b in 0..2 {
+                let s = if a == b { 1.0 } else { -1.0 };
+                let (ra, rb) = (6 * a, 6 * b);
+                if self.truss {
+                    f[ra + 1] += s * self.string * d[rb + 1];
+                    f[ra + 2] += s * self.string * d[rb + 2];
+                    continue;
+                }
+                let (ca, cb) = (if a == 0 { 1.0 } else { -1.0 }, if b == 0 { 1.0 } else { -1.0 });
+                let t = s * self.shear;
+                f[ra + 1] += t * d[rb + 1];
+                f[ra + 2] += t * d[rb + 2];
+                let c = self.coupling;
+                // translation rows, rotation columns: ca c (y z^T - z y^T)
+                f[ra + 1] += ca * c * d[rb + 5];
+                f[ra + 2] -= ca * c * d[rb + 4];
+                // rotation rows, translation columns: cb c (z y^T - y z^T)
+                f[ra + 5] += cb * c * d[rb + 1];
+                f[ra + 4] -= cb * c * d[rb + 2];
+                let r = if a == b { self.rotation_near } else { self.rotation_far };
+                f[ra + 4] += r * d[rb + 4];
+                f[ra + 5] += r * d[rb + 5];
+                f[ra + 3] += s * self.torsion * d[rb + 3];
+            }
+        }
+        f
     }
 }
 
