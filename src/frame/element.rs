@@ -235,6 +235,7 @@ impl Element {
     }
 
     /// Global element displacements (12) to local axes.
+    #[inline]
     pub fn to_local(&self, ug: &[f64; 12]) -> [f64; 12] {
         let mut d = [0.0; 12];
         for blk in 0..4 {
@@ -247,6 +248,7 @@ impl Element {
     }
 
     /// Local end forces to global axes.
+    #[inline]
     pub fn to_global(&self, f: &[f64; 12]) -> [f64; 12] {
         let mut g = [0.0; 12];
         for blk in 0..4 {
@@ -278,6 +280,7 @@ pub struct GeometricCoefficients {
 
 impl GeometricCoefficients {
     /// `Kg d` in local axes for local end displacements `d`.
+    #[inline]
     pub fn local_product(&self, d: &[f64; 12]) -> [f64; 12] {
         let mut f = [0.0; 12];
         for a in 0..2 {
