@@ -3,7 +3,7 @@
 //! lower-triangular diagonal block on top of the rows of its pattern).
 //!
 //! A solve reads the whole factor once (1.2 million values, 9.6 MB, for a 2,025-node grid), so it is
-//! memory-bound: on the reference machine a streaming read beyond L2 runs at 20-24 GB/s, 0.40-0.48 ms
+//! memory-bound: on the reference machine a streaming read beyond L2 runs at 20-22 GB/s, 0.44-0.48 ms
 //! for that factor. The forward solve here takes 0.40 ms and the backward one 0.49 ms, against
 //! 1.0-1.2 ms for faer's general pair, whose time goes mostly to call overhead on supernodes of
 //! 6-11 columns. Both work on blocks of four columns of a supernode: the forward solve updates the
