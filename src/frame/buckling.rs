@@ -24,6 +24,7 @@ use super::assemble::{DofMap, RESTRAINED};
 use super::element::{Element, GeometricCoefficients, KgTorsion, Mat12};
 use super::model::FrameModel;
 use super::solve::{CaseResult, PreparedFrame};
+use super::trisolve::dot;
 use crate::error::{Error, Result};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
@@ -751,19 +752,6 @@ fn start_vector(n: usize) -> Vec<f64> {
             (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         })
         .collect()
-}
-
-/// `a . b` in four interleaved partial sums (independent additions pipeline; fixed order).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
-    for (x, y) in ca.zip(cb) {
-        for k in 0..4 {
-            acc[k] += x[k] * y[k];
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Lanczos with partial reorthogonalisation on the symmetric operator `apply` (`y = A x`), from

@@ -5,7 +5,7 @@ use super::assemble::{DofMap, Pattern, RESTRAINED};
 use super::element::{mat_vec, Element};
 use super::model::{FrameModel, LoadCase, Member, Support};
 use super::supports::check_rigid_body_restraint;
-use super::trisolve;
+use super::trisolve::{self, Direction};
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
@@ -152,6 +152,11 @@ impl Factor {
         }
     }
 
+    /// The factor for [`trisolve::solve`].
+    fn triangular(&self) -> trisolve::Factor<'_> {
+        trisolve::Factor { symbolic: self.supernodal_symbolic(), values: &self.l_values }
+    }
+
     /// `X = L_K^-1 X` for the `k` columns of a column-major block, where `K = L_K L_K^T` with
     /// `L_K = S^-1 L` (`S` the unit-diagonal scaling): column `c` is `x[c * stride..c * stride + n]`
     /// (`n` the number of equations). One pass over the factor serves all columns.
@@ -159,13 +164,13 @@ impl Factor {
         for c in 0..k {
             x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
         }
-        trisolve::forward(self.supernodal_symbolic(), &self.l_values, x, k, stride);
+        trisolve::solve(self.triangular(), x, k, stride, Direction::Forward);
     }
 
     /// `X = L_K^-T X` for the `k` columns of a column-major block (see
     /// [`Factor::half_solve_block`]).
     pub fn half_solve_transpose_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
-        trisolve::backward(self.supernodal_symbolic(), &self.l_values, x, k, stride);
+        trisolve::solve(self.triangular(), x, k, stride, Direction::Backward);
         for c in 0..k {
             x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
         }

@@ -26,11 +26,31 @@ struct Supernode<'a> {
     pattern: &'a [usize],
 }
 
-/// The supernodes of `symbolic` with their slices of `values` (`symbolic.len_val()` long).
-fn supernodes<'a>(
-    symbolic: &'a SymbolicSupernodalCholesky<usize>,
-    values: &'a [f64],
-) -> impl DoubleEndedIterator<Item = Supernode<'a>> + 'a {
+impl<'a> Supernode<'a> {
+    /// Rows of its block: the diagonal triangle's and the pattern's.
+    fn rows(&self) -> usize {
+        self.size + self.pattern.len()
+    }
+
+    /// Column `c` of its block from row `from` on.
+    fn column(&self, c: usize, from: usize) -> &'a [f64] {
+        let rows = self.rows();
+        &self.values[c * rows + from..(c + 1) * rows]
+    }
+
+    /// Loads this supernode's rows of the block column at `xc` into `w` (`rows()` long): its own
+    /// entries of `x`, then those of its pattern (`gather`) or zeros (an update to scatter).
+    fn load(&self, x: &[f64], xc: usize, w: &mut [f64], gather: bool) {
+        w[..self.size].copy_from_slice(&x[xc + self.start..xc + self.start + self.size]);
+        for (t, &i) in w[self.size..].iter_mut().zip(self.pattern) {
+            *t = if gather { x[xc + i] } else { 0.0 };
+        }
+    }
+}
+
+/// The supernodes of a factor with their slices of its values.
+fn supernodes(l: Factor<'_>) -> impl DoubleEndedIterator<Item = Supernode<'_>> + '_ {
+    let Factor { symbolic, values } = l;
     let (begin, end) = (symbolic.supernode_begin(), symbolic.supernode_end());
     let (val_ptr, row_ptr) = (symbolic.col_ptr_for_val(), symbolic.col_ptr_for_row_idx());
     (0..symbolic.n_supernodes()).map(move |s| Supernode {
@@ -50,84 +70,54 @@ fn work_len(symbolic: &SymbolicSupernodalCholesky<usize>) -> usize {
         .unwrap_or(0)
 }
 
-/// `X = L^-1 X` for the `k` columns of a column-major block (column `c` is
-/// `x[c * stride..c * stride + n]`, `n = symbolic.nrows()`).
-///
-/// # Panics
-/// When `values` or `x` is too short for the factor and the block.
-pub(crate) fn forward(
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    values: &[f64],
-    x: &mut [f64],
-    k: usize,
-    stride: usize,
-) {
-    check_block(symbolic, values, x, k, stride);
-    let mut work = vec![0.0; work_len(symbolic)];
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports AVX2 (checked just above), the only requirement of the function.
-        unsafe { forward_avx2(symbolic, values, x, k, stride, &mut work) };
-        return;
-    }
-    forward_portable(symbolic, values, x, k, stride, &mut work);
+/// A supernodal factor: faer's symbolic structure and the values on it (`symbolic.len_val()`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Factor<'a> {
+    pub symbolic: &'a SymbolicSupernodalCholesky<usize>,
+    pub values: &'a [f64],
 }
 
-/// `X = L^-T X` for the `k` columns of a column-major block (see [`forward`]).
-///
-/// # Panics
-/// When `values` or `x` is too short for the factor and the block.
-pub(crate) fn backward(
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    values: &[f64],
-    x: &mut [f64],
-    k: usize,
-    stride: usize,
-) {
-    check_block(symbolic, values, x, k, stride);
-    let mut work = vec![0.0; work_len(symbolic)];
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports AVX2 (checked just above), the only requirement of the function.
-        unsafe { backward_avx2(symbolic, values, x, k, stride, &mut work) };
-        return;
-    }
-    backward_portable(symbolic, values, x, k, stride, &mut work, dot4);
+/// Which triangle to solve with: `L` (forward substitution) or `L^T` (backward).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Direction {
+    Forward,
+    Backward,
 }
 
-fn check_block(symbolic: &SymbolicSupernodalCholesky<usize>, values: &[f64], x: &[f64], k: usize, stride: usize) {
-    let n = symbolic.nrows();
-    assert_eq!(values.len(), symbolic.len_val(), "factor values do not match the symbolic factor");
+/// `X = L^-1 X` (forward) or `X = L^-T X` (backward) in place for the `k` columns of a
+/// column-major block: column `c` is `x[c * stride..c * stride + n]`, `n = symbolic.nrows()`.
+/// The AVX2 build of the loops runs where the CPU has it, the portable one elsewhere.
+///
+/// # Panics
+/// When the values do not match the symbolic factor or `x` is too short for the block.
+pub(crate) fn solve(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, direction: Direction) {
+    let n = l.symbolic.nrows();
+    assert_eq!(l.values.len(), l.symbolic.len_val(), "factor values do not match the symbolic factor");
     assert!(k == 0 || (stride >= n && x.len() >= (k - 1) * stride + n), "right-hand side block too short");
+    let mut work = vec![0.0; work_len(l.symbolic)];
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked just above), the only requirement of the function.
+        unsafe { solve_avx2(l, x, k, stride, &mut work, direction) };
+        return;
+    }
+    match direction {
+        Direction::Forward => forward_portable(l, x, k, stride, &mut work),
+        Direction::Backward => backward_portable(l, x, k, stride, &mut work, dot4),
+    }
 }
 
+/// [`solve`]'s loops compiled for AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn forward_avx2(
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    values: &[f64],
-    x: &mut [f64],
-    k: usize,
-    stride: usize,
-    work: &mut [f64],
-) {
-    forward_portable(symbolic, values, x, k, stride, work);
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn backward_avx2(
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    values: &[f64],
-    x: &mut [f64],
-    k: usize,
-    stride: usize,
-    work: &mut [f64],
-) {
-    backward_portable(symbolic, values, x, k, stride, work, |c, b| {
-        // SAFETY: this function only runs where AVX2 is available.
-        unsafe { dot4_avx2(c, b) }
-    });
+unsafe fn solve_avx2(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, work: &mut [f64], direction: Direction) {
+    match direction {
+        Direction::Forward => forward_portable(l, x, k, stride, work),
+        Direction::Backward => backward_portable(l, x, k, stride, work, |c, b| {
+            // SAFETY: this function only runs where AVX2 is available.
+            unsafe { dot4_avx2(c, b) }
+        }),
+    }
 }
 
 /// [`dot4`] in AVX2 registers, one per column: the same products and sums in the same order.
@@ -162,22 +152,13 @@ unsafe fn dot4_avx2(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
 /// column `c` of the block then updates the rows below it (four columns per pass over the update,
 /// so it is loaded once per four), and the update is scattered back into `x`.
 #[inline(always)]
-fn forward_portable(
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    values: &[f64],
-    x: &mut [f64],
-    k: usize,
-    stride: usize,
-    work: &mut [f64],
-) {
-    for s in supernodes(symbolic, values) {
-        let (size, rows) = (s.size, s.size + s.pattern.len());
-        let v = s.values;
-        let col = |c: usize, from: usize| &v[c * rows + from..(c + 1) * rows];
+fn forward_portable(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, work: &mut [f64]) {
+    for s in supernodes(l) {
+        let (size, v, col) = (s.size, s.values, |c: usize, from: usize| s.column(c, from));
+        let rows = s.rows();
         for xc in (0..k).map(|c| c * stride) {
             let w = &mut work[..rows];
-            w[..size].copy_from_slice(&x[xc + s.start..xc + s.start + size]);
-            w[size..].iter_mut().for_each(|t| *t = 0.0);
+            s.load(x, xc, w, false);
             let mut j = 0;
             while j < size {
                 let block = (size - j).min(4);
@@ -221,24 +202,19 @@ fn forward_portable(
 /// triangle in sequence.
 #[inline(always)]
 fn backward_portable(
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    values: &[f64],
+    l: Factor<'_>,
     x: &mut [f64],
     k: usize,
     stride: usize,
     work: &mut [f64],
     dot4: impl Fn([&[f64]; 4], &[f64]) -> [f64; 4],
 ) {
-    for s in supernodes(symbolic, values).rev() {
-        let (size, rows) = (s.size, s.size + s.pattern.len());
-        let v = s.values;
-        let col = |c: usize, from: usize| &v[c * rows + from..(c + 1) * rows];
+    for s in supernodes(l).rev() {
+        let (size, v, col) = (s.size, s.values, |c: usize, from: usize| s.column(c, from));
+        let rows = s.rows();
         for xc in (0..k).map(|c| c * stride) {
             let w = &mut work[..rows];
-            w[..size].copy_from_slice(&x[xc + s.start..xc + s.start + size]);
-            for (t, &i) in w[size..].iter_mut().zip(s.pattern) {
-                *t = x[xc + i];
-            }
+            s.load(x, xc, w, true);
             let mut end = size;
             while end > 0 {
                 let first = end.saturating_sub(4);
@@ -291,7 +267,7 @@ fn dot4(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
 
 /// `a . b` in four interleaved partial sums, a fixed order whatever the vector width.
 #[inline(always)]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
     let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
@@ -393,14 +369,15 @@ mod tests {
     fn solves_match_dense_triangular_solves() {
         let (a, symbolic, l) = factored(60);
         let s = supernodal(&symbolic);
+        let factor = Factor { symbolic: s, values: &l };
         assert!(s.n_supernodes() > 5, "several supernodes: {}", s.n_supernodes());
         // both the four-column passes and the shorter last block run
-        let sizes: Vec<usize> = supernodes(s, &l).map(|sn| sn.size).collect();
+        let sizes: Vec<usize> = supernodes(factor).map(|sn| sn.size).collect();
         assert!(sizes.iter().any(|&c| c > 4 && c % 4 != 0), "supernode sizes {sizes:?}");
         let n = a.nrows();
         let mut dense_l = DMatrix::<f64>::zeros(n, n);
-        for sn in supernodes(s, &l) {
-            let rows = sn.size + sn.pattern.len();
+        for sn in supernodes(factor) {
+            let rows = sn.rows();
             for c in 0..sn.size {
                 for r in c..rows {
                     let row = if r < sn.size { sn.start + r } else { sn.pattern[r - sn.size] };
@@ -411,11 +388,11 @@ mod tests {
         assert!(((&dense_l * dense_l.transpose()) - &a).amax() < 1e-12 * a.amax());
         let b = block(n, 1, n);
         let mut y = b.clone();
-        forward(s, &l, &mut y, 1, n);
+        solve(factor, &mut y, 1, n, Direction::Forward);
         let want = dense_l.solve_lower_triangular(&nalgebra::DVector::from_column_slice(&b)).unwrap();
         let err = want.iter().zip(&y).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
         assert!(err < 1e-13 * want.amax(), "forward error {err}");
-        backward(s, &l, &mut y, 1, n);
+        solve(factor, &mut y, 1, n, Direction::Backward);
         let x = nalgebra::DVector::from_column_slice(&y);
         let residual = (&a * &x - nalgebra::DVector::from_column_slice(&b)).amax();
         assert!(residual < 1e-13 * a.amax() * x.amax(), "residual {residual}");
@@ -427,15 +404,16 @@ mod tests {
     fn a_block_of_columns_equals_the_columns_one_by_one() {
         let (a, symbolic, l) = factored(45);
         let s = supernodal(&symbolic);
+        let factor = Factor { symbolic: s, values: &l };
         let (n, k, stride) = (a.nrows(), 3, a.nrows() + 2);
         let mut x = block(n, k, stride);
         let mut single = x.clone();
-        forward(s, &l, &mut x, k, stride);
-        backward(s, &l, &mut x, k, stride);
+        solve(factor, &mut x, k, stride, Direction::Forward);
+        solve(factor, &mut x, k, stride, Direction::Backward);
         for c in 0..k {
             let col = &mut single[c * stride..c * stride + n];
-            forward(s, &l, col, 1, n);
-            backward(s, &l, col, 1, n);
+            solve(factor, col, 1, n, Direction::Forward);
+            solve(factor, col, 1, n, Direction::Backward);
         }
         assert_eq!(x, single);
         assert!((0..k).all(|c| x[c * stride + n..c * stride + stride].iter().all(|&v| v == 9.0)));
@@ -446,14 +424,15 @@ mod tests {
     fn vector_and_portable_builds_agree_bit_for_bit() {
         let (a, symbolic, l) = factored(80);
         let s = supernodal(&symbolic);
+        let factor = Factor { symbolic: s, values: &l };
         let n = a.nrows();
         let mut work = vec![0.0; work_len(s)];
         let mut portable = block(n, 2, n);
         let mut dispatched = portable.clone();
-        forward_portable(s, &l, &mut portable, 2, n, &mut work);
-        backward_portable(s, &l, &mut portable, 2, n, &mut work, dot4);
-        forward(s, &l, &mut dispatched, 2, n);
-        backward(s, &l, &mut dispatched, 2, n);
+        forward_portable(factor, &mut portable, 2, n, &mut work);
+        backward_portable(factor, &mut portable, 2, n, &mut work, dot4);
+        solve(factor, &mut dispatched, 2, n, Direction::Forward);
+        solve(factor, &mut dispatched, 2, n, Direction::Backward);
         assert_eq!(portable, dispatched);
     }
 
@@ -462,6 +441,6 @@ mod tests {
     fn a_short_block_is_refused() {
         let (a, symbolic, l) = factored(10);
         let mut x = vec![0.0; a.nrows() - 1];
-        forward(supernodal(&symbolic), &l, &mut x, 1, a.nrows());
+        solve(Factor { symbolic: supernodal(&symbolic), values: &l }, &mut x, 1, a.nrows(), Direction::Forward);
     }
 }
