@@ -17,8 +17,8 @@
 
 use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
 
-/// One supernode: its first column, number of columns, rows of its block (columns + pattern), and
-/// where its values and pattern start.
+/// One supernode: its first column, its number of columns, its block of values (column-major,
+/// [`Supernode::rows`] per column) and its pattern (the rows below its diagonal triangle).
 struct Supernode<'a> {
     start: usize,
     size: usize,
