@@ -82,35 +82,14 @@ pub struct BucklingResult {
 /// the chain kernels, generic over the subdivision count, have their loops unrolled.
 macro_rules! with_subdivisions {
     ($parts:expr, $s:ident => $body:expr) => {
+        with_subdivisions!(@arms $parts, $s, $body, 1 2 3 4 5 6 7)
+    };
+    (@arms $parts:expr, $s:ident, $body:expr, $($n:literal)*) => {
         match $parts {
-            1 => {
-                const $s: usize = 1;
+            $($n => {
+                const $s: usize = $n;
                 $body
-            }
-            2 => {
-                const $s: usize = 2;
-                $body
-            }
-            3 => {
-                const $s: usize = 3;
-                $body
-            }
-            4 => {
-                const $s: usize = 4;
-                $body
-            }
-            5 => {
-                const $s: usize = 5;
-                $body
-            }
-            6 => {
-                const $s: usize = 6;
-                $body
-            }
-            7 => {
-                const $s: usize = 7;
-                $body
-            }
+            })*
             _ => {
                 const $s: usize = MAX_SUBDIVISIONS;
                 $body
