@@ -144,8 +144,8 @@ impl OptimizeOptions {
         Ok(())
     }
 
-    /// Children per generation.
-    pub(crate) fn offspring_per_generation(&self) -> usize {
+    /// Children per generation: `offspring`, or the population size when unset.
+    pub fn offspring_per_generation(&self) -> usize {
         self.offspring.unwrap_or(self.population)
     }
 

@@ -126,7 +126,7 @@ pub fn run(args: Args) -> CliResult {
             "problem": name,
             "seed": opts.seed,
             "population": opts.population,
-            "offspring": opts.offspring.unwrap_or(opts.population),
+            "offspring": opts.offspring_per_generation(),
             "generations": result.generations.len(),
             "evaluations": result.evaluations(),
             "seconds": result.seconds,
