@@ -297,9 +297,9 @@ impl<'a> Subdivided<'a> {
     /// between the two static half solves: per member, in its local axes, the interior rows of
     /// `W^-T x`, the element-by-element `G` product along its chain and the interior rows of
     /// `W^-1` (each member's interior rows of `G W^-T x` come from its own sub-elements only).
-    fn apply(&self, x: &[f64], y: &mut [f64], scratch: &mut Scratch) {
+    /// `ve` is a work vector of the end DOFs' length, allocated once per analysis.
+    fn apply(&self, x: &[f64], y: &mut [f64], ve: &mut [f64]) {
         let (n, ne) = (self.n(), self.n_end);
-        let ve = &mut scratch.ends;
         ve.copy_from_slice(&x[..ne]);
         self.frame.factor.half_solve_transpose_block(ve, ne, 1, ne);
         y[..ne].iter_mut().for_each(|v| *v = 0.0);
@@ -519,18 +519,6 @@ fn cholesky_inverse(a: &[f64], g: usize, inv: &mut [f64]) -> bool {
     inv[..g * g].iter().all(|v| v.is_finite())
 }
 
-/// Work vectors of [`Subdivided::apply`], allocated once per analysis.
-struct Scratch {
-    /// End DOFs.
-    ends: Vec<f64>,
-}
-
-impl Scratch {
-    fn new(sub: &Subdivided) -> Self {
-        Scratch { ends: vec![0.0; sub.n_end] }
-    }
-}
-
 /// A member's end values of `v` (0 for restrained DOFs).
 fn gather(v: &[f64], ends: &[u32; 12]) -> [f64; 12] {
     std::array::from_fn(|q| if ends[q] == RESTRAINED { 0.0 } else { v[ends[q] as usize] })
@@ -561,8 +549,8 @@ impl PreparedFrame {
         // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric form)
         let mut start = start_vector(n);
         sub.w_inv(&mut start, 1);
-        let mut scratch = Scratch::new(&sub);
-        let mut result = lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(x, y, &mut scratch), opts.modes);
+        let mut ends = vec![0.0; sub.n_end];
+        let mut result = lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(x, y, &mut ends), opts.modes);
         sub.w_inv_t(&mut result.vectors, result.mu.len());
         let n_interior = sub.n_chains * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result
