@@ -21,6 +21,7 @@
 
 mod assemble;
 pub mod buckling;
+mod cholesky;
 pub mod element;
 pub mod export;
 pub mod loads;

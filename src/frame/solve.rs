@@ -2,20 +2,19 @@
 //! [`PreparedFrame`] that holds it, and the per-load-case results.
 
 use super::assemble::{DofMap, Pattern, RESTRAINED};
+use super::cholesky::{self, LowerCsc};
 use super::element::{mat_vec, Element};
 use super::model::{FrameModel, LoadCase, Member, Support};
 use super::supports::check_rigid_body_restraint;
 use super::trisolve::{self, Direction};
 use crate::error::{Error, Result};
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
-use faer::{Par, Side};
+use faer::sparse::SymbolicSparseColMatRef;
+use faer::Side;
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -28,6 +27,15 @@ const PIVOT_TOLERANCE: f64 = 1e-13;
 /// plain `|K u - F| / |F|` of a sound but ill-conditioned model (a roof on one fixed support) sits
 /// at `eps |K| |u| / |F|`, around 1e-8.
 const BACKWARD_ERROR_TOLERANCE: f64 = 1e-9;
+
+/// The supernodal structure of a symbolic factorisation from [`Factor::analyse`] (which only
+/// returns supernodal ones).
+fn supernodal(symbolic: &SymbolicCholesky<usize>) -> &SymbolicSupernodalCholesky<usize> {
+    match symbolic.raw() {
+        SymbolicCholeskyRaw::Supernodal(s) => s,
+        SymbolicCholeskyRaw::Simplicial(_) => unreachable!("Factor::analyse only returns supernodal factors"),
+    }
+}
 
 /// Sparse LL^T factor of a symmetric positive definite matrix, scaled to unit diagonal
 /// (`K = S^-1 Ks S^-1`, `S = diag(1 / sqrt(K_ii))`) for a meaningful pivot test.
@@ -98,26 +106,10 @@ impl Factor {
             }
         }
         let scaled = values;
-        let a = SparseColMatRef::new(
-            SymbolicSparseColMatRef::new_checked(n, n, &pattern.col_ptr, None, &pattern.row_idx),
-            &scaled,
-        );
-        let mut l_values = vec![0.0; symbolic.len_val()];
-        let mut mem = MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()));
-        let result = symbolic.factorize_numeric_llt(
-            &mut l_values,
-            a,
-            Side::Lower,
-            LltRegularization::default(),
-            Par::Seq,
-            MemStack::new(&mut mem),
-            Default::default(),
-        );
+        let a = LowerCsc { col_ptr: &pattern.col_ptr, row_idx: &pattern.row_idx, values: &scaled };
         let mechanism = "the stiffness matrix is singular there: a mechanism (check supports and connectivity)";
-        if let Err(e) = result {
-            let faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index } = e;
-            return Err(singular(index.min(n - 1), mechanism));
-        }
+        let l_values =
+            cholesky::factorize(supernodal(&symbolic), a).map_err(|index| singular(index.min(n - 1), mechanism))?;
         let factor = Factor { symbolic, l_values, scale, scaled };
         if let Some((i, _)) = factor.pivots().into_iter().enumerate().find(|&(_, d)| d.is_nan() || d <= PIVOT_TOLERANCE)
         {
@@ -146,10 +138,7 @@ impl Factor {
     }
 
     fn supernodal_symbolic(&self) -> &SymbolicSupernodalCholesky<usize> {
-        match self.symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => s,
-            SymbolicCholeskyRaw::Simplicial(_) => unreachable!("Factor::analyse only returns supernodal factors"),
-        }
+        supernodal(&self.symbolic)
     }
 
     /// The factor for [`trisolve::solve`].
