@@ -135,6 +135,12 @@ fn node_to_global(axes: &[[f64; 3]; 3], v: &[f64]) -> [f64; 6] {
 /// the groups and `L_g` the block-diagonal Cholesky factor of the permuted local `K_mm`. So the
 /// interior rows of a Lanczos vector are in these group coordinates, each group has its own small
 /// `L^-1` and `E = K_mm^-1 K_me`, and only the end nodes are rotated.
+///
+/// Kg has no axial terms, and no twist terms when its torsional term is omitted, so the operator
+/// ignores a Lanczos vector's interior axial (and then twist) rows and returns them zero: those
+/// groups span part of its null space. The Lanczos vectors leave them out (the *compact* layout,
+/// [`Subdivided::n_live`] rows: a quarter fewer with two subdivisions); the start vector and the
+/// mode shapes are converted from and to the full layout ([`Subdivided::n`] rows).
 struct Subdivided<'a> {
     frame: &'a PreparedFrame,
     /// Elements per beam member.
@@ -145,6 +151,9 @@ struct Subdivided<'a> {
     members: Vec<MemberChain>,
     /// Number of chains (beam members when `parts >= 2`).
     n_chains: usize,
+    /// Leading groups of [`GROUPS`] left out of the compact layout: 1 (axial), or 2 (axial and
+    /// twist) when the torsional term of Kg is omitted.
+    dead_groups: usize,
     /// Per chain, [`Subdivided::chain_len`] values: for each group of [`GROUPS`], its `L^-1`
     /// (`g x g` row major, `g` the group's interior DOFs) and then `E = K_mm^-1 K_me` (`g x 2 l`
     /// row major: columns the group's `l` DOFs at end i, then at end j).
@@ -199,11 +208,56 @@ impl<'a> Subdivided<'a> {
             members.push(MemberChain { sub, kg, ends, chain: Some(n_chains) });
             n_chains += 1;
         }
-        Ok(Subdivided { frame, parts, n_end, members, n_chains, chain_data })
+        let dead_groups = if torsion == KgTorsion::Omit { 2 } else { 1 };
+        Ok(Subdivided { frame, parts, n_end, members, n_chains, dead_groups, chain_data })
     }
 
+    /// Rows of the full layout: the end DOFs, then every chain's interior DOFs.
     fn n(&self) -> usize {
         self.n_end + self.n_chains * self.interior_len()
+    }
+
+    /// Rows of the compact layout (the Lanczos vectors): the end DOFs, then every chain's live
+    /// interior rows.
+    fn n_live(&self) -> usize {
+        self.n_end + self.n_chains * self.live_len()
+    }
+
+    /// A chain's interior rows left out of the compact layout (the dead groups come first).
+    fn dead_len(&self) -> usize {
+        self.dead_groups * (self.parts - 1)
+    }
+
+    /// A chain's interior rows in the compact layout.
+    fn live_len(&self) -> usize {
+        self.interior_len() - self.dead_len()
+    }
+
+    /// `k` columns of the full layout (stride [`Subdivided::n`]) in the compact one.
+    fn compact(&self, full: &[f64], k: usize) -> Vec<f64> {
+        let (n, ne, m, dead) = (self.n(), self.n_end, self.interior_len(), self.dead_len());
+        let mut out = Vec::with_capacity(k * self.n_live());
+        for column in full.chunks_exact(n.max(1)).take(k) {
+            out.extend_from_slice(&column[..ne]);
+            for chain in column[ne..].chunks_exact(m.max(1)) {
+                out.extend_from_slice(&chain[dead..]);
+            }
+        }
+        out
+    }
+
+    /// `k` columns of the compact layout in the full one, the dead rows zero.
+    fn expand(&self, compact: &[f64], k: usize) -> Vec<f64> {
+        let (n, ne, live, dead) = (self.n_live(), self.n_end, self.live_len(), self.dead_len());
+        let mut out = Vec::with_capacity(k * self.n());
+        for column in compact.chunks_exact(n.max(1)).take(k) {
+            out.extend_from_slice(&column[..ne]);
+            for chain in column[ne..].chunks_exact(live.max(1)) {
+                out.extend(std::iter::repeat(0.0).take(dead));
+                out.extend_from_slice(chain);
+            }
+        }
+        out
     }
 
     /// DOFs of one chain's interior nodes.
@@ -216,10 +270,10 @@ impl<'a> Subdivided<'a> {
         GROUPS.iter().map(|d| group_len(d.len(), self.parts)).sum()
     }
 
-    /// A chain's data and its first interior equation.
-    fn chain(&self, c: usize) -> (&[f64], usize) {
+    /// A chain's data.
+    fn chain(&self, c: usize) -> &[f64] {
         let len = self.chain_len();
-        (&self.chain_data[c * len..(c + 1) * len], self.n_end + c * self.interior_len())
+        &self.chain_data[c * len..(c + 1) * len]
     }
 
     /// `Z = W^-1 Z` in place for the `p` columns of the column-major `n x p` block `z`, the
@@ -243,14 +297,13 @@ impl<'a> Subdivided<'a> {
             let (ze, zm) = zc.split_at_mut(ne);
             for mem in &self.members {
                 let Some(c) = mem.chain else { continue };
-                let (data, first) = self.chain(c);
-                let y = &mut zm[first - ne..first - ne + m];
+                let y = &mut zm[c * m..(c + 1) * m];
                 for (t, yt) in y.chunks_exact(6).enumerate() {
                     forces[6 * t + 6..6 * t + 12].copy_from_slice(&node_to_local(&mem.sub.axes, yt));
                 }
                 // f = -K_em K_mm^-1 z_m = -E^T z_m in local axes
                 let mut f = [0.0; 12];
-                interior_forces::<S>(data, &forces, y, &mut f);
+                interior_forces::<S>(self.chain(c), &forces, y, &mut f, 0);
                 let f = mem.sub.to_global(&f);
                 for (q, &eq) in mem.ends.iter().enumerate() {
                     if eq != RESTRAINED {
@@ -282,10 +335,9 @@ impl<'a> Subdivided<'a> {
             let (xe, xm) = xc.split_at_mut(ne);
             for mem in &self.members {
                 let Some(c) = mem.chain else { continue };
-                let (data, first) = self.chain(c);
                 let u = mem.sub.to_local(&gather(xe, &mem.ends));
-                let y = &mut xm[first - ne..first - ne + m];
-                interior_displacements::<S>(data, &u, y, &mut disp);
+                let y = &mut xm[c * m..(c + 1) * m];
+                interior_displacements::<S>(self.chain(c), &u, y, &mut disp, 0);
                 for (t, yt) in y.chunks_exact_mut(6).enumerate() {
                     yt.copy_from_slice(&node_to_global(&mem.sub.axes, &disp[6 * t + 6..6 * t + 12]));
                 }
@@ -299,7 +351,7 @@ impl<'a> Subdivided<'a> {
     /// `W^-1` (each member's interior rows of `G W^-T x` come from its own sub-elements only).
     /// `ve` is a work vector of the end DOFs' length, allocated once per analysis.
     fn apply(&self, x: &[f64], y: &mut [f64], ve: &mut [f64]) {
-        let (n, ne) = (self.n(), self.n_end);
+        let (n, ne) = (self.n_live(), self.n_end);
         ve.copy_from_slice(&x[..ne]);
         self.frame.factor.half_solve_transpose_block(ve, ne, 1, ne);
         y[..ne].iter_mut().for_each(|v| *v = 0.0);
@@ -308,10 +360,10 @@ impl<'a> Subdivided<'a> {
     }
 
     /// The member pass of [`Subdivided::apply`] for `S = parts` (known at compile time, so the
-    /// group loops unroll): `ve` are the end rows of `W^-T x`.
+    /// group loops unroll): `ve` are the end rows of `W^-T x`; `x` and `y` in the compact layout.
     fn member_pass<const S: usize>(&self, x: &[f64], y: &mut [f64], ve: &[f64]) {
-        let ne = self.n_end;
-        let m = 6 * (S - 1);
+        let (ne, dead) = (self.n_end, self.dead_groups);
+        let m = (6 - dead) * (S - 1);
         let (ye, ym) = y.split_at_mut(ne);
         let mut disp = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
         let mut forces = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
@@ -320,9 +372,9 @@ impl<'a> Subdivided<'a> {
             let u = mem.sub.to_local(&gather(ve, &mem.ends));
             disp[..6].copy_from_slice(&u[..6]);
             disp[6 * nn - 6..6 * nn].copy_from_slice(&u[6..]);
-            let chain = mem.chain.map(|c| self.chain(c));
+            let chain = mem.chain.map(|c| (self.chain(c), ne + c * m));
             if let Some((data, first)) = chain {
-                interior_displacements::<S>(data, &u, &x[first..first + m], &mut disp);
+                interior_displacements::<S>(data, &u, &x[first..first + m], &mut disp, dead);
             }
             forces[..6 * nn].iter_mut().for_each(|f| *f = 0.0);
             for t in 0..nn - 1 {
@@ -334,7 +386,7 @@ impl<'a> Subdivided<'a> {
             f[..6].copy_from_slice(&forces[..6]);
             f[6..].copy_from_slice(&forces[6 * nn - 6..6 * nn]);
             if let Some((data, first)) = chain {
-                interior_forces::<S>(data, &forces, &mut ym[first - ne..first - ne + m], &mut f);
+                interior_forces::<S>(data, &forces, &mut ym[first - ne..first - ne + m], &mut f, dead);
             }
             let f = mem.sub.to_global(&f);
             for (q, &eq) in mem.ends.iter().enumerate() {
@@ -349,14 +401,29 @@ impl<'a> Subdivided<'a> {
 /// The local interior displacements of `W^-T x` along a chain of `S` sub-elements,
 /// `L^-T x_m - E u` per group, into `disp` (6 per node: end i, interior nodes, end j; the
 /// interior nodes are written). `u` are the local end displacements, `xm` the chain's interior
-/// rows of `x` (group coordinates).
-fn interior_displacements<const S: usize>(data: &[f64], u: &[f64; 12], xm: &[f64], disp: &mut [f64]) {
+/// rows of `x` (group coordinates) from group `from_group` of [`GROUPS`] on: the groups before it
+/// (axial, twist) get zero displacements.
+fn interior_displacements<const S: usize>(
+    data: &[f64],
+    u: &[f64; 12],
+    xm: &[f64],
+    disp: &mut [f64],
+    from_group: usize,
+) {
     let (d1, d2) = (group_len(1, S), group_len(2, S));
     let (x1, x2) = (S - 1, 2 * (S - 1));
-    group_displacements::<S, 1>(&data[..d1], [0], u, &xm[..x1], disp);
-    group_displacements::<S, 1>(&data[d1..2 * d1], [3], u, &xm[x1..2 * x1], disp);
-    group_displacements::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], u, &xm[2 * x1..2 * x1 + x2], disp);
-    group_displacements::<S, 2>(&data[2 * d1 + d2..], [2, 4], u, &xm[2 * x1 + x2..], disp);
+    // row offsets in xm: the full layout's, less the groups left out (one row per node each)
+    let o = from_group * x1;
+    for (g, dof) in [(0, 0), (1, 3)] {
+        if g >= from_group {
+            let part = &data[g * d1..(g + 1) * d1];
+            group_displacements::<S, 1>(part, [dof], u, &xm[g * x1 - o..(g + 1) * x1 - o], disp);
+        } else {
+            (1..S).for_each(|t| disp[6 * t + dof] = 0.0);
+        }
+    }
+    group_displacements::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], u, &xm[2 * x1 - o..2 * x1 + x2 - o], disp);
+    group_displacements::<S, 2>(&data[2 * d1 + d2..], [2, 4], u, &xm[2 * x1 + x2 - o..], disp);
 }
 
 /// One group's part of [`interior_displacements`]: `L` DOFs per node, `dofs` their indices.
@@ -388,14 +455,24 @@ fn group_displacements<const S: usize, const L: usize>(
 }
 
 /// The interior rows of `W^-1` for a chain's local forces `forces` (6 per node, as `disp` of
-/// [`interior_displacements`]): `out = L^-1 g_m` and the local end forces `f -= E^T g_m`, per group.
-fn interior_forces<const S: usize>(data: &[f64], forces: &[f64], out: &mut [f64], f: &mut [f64; 12]) {
+/// [`interior_displacements`]): `out = L^-1 g_m` and the local end forces `f -= E^T g_m`, per group,
+/// from group `from_group` on (`out` holds those groups' rows; the groups before it must have
+/// zero forces, so they add nothing).
+fn interior_forces<const S: usize>(
+    data: &[f64],
+    forces: &[f64],
+    out: &mut [f64],
+    f: &mut [f64; 12],
+    from_group: usize,
+) {
     let (d1, d2) = (group_len(1, S), group_len(2, S));
     let (x1, x2) = (S - 1, 2 * (S - 1));
-    group_forces::<S, 1>(&data[..d1], [0], forces, &mut out[..x1], f);
-    group_forces::<S, 1>(&data[d1..2 * d1], [3], forces, &mut out[x1..2 * x1], f);
-    group_forces::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], forces, &mut out[2 * x1..2 * x1 + x2], f);
-    group_forces::<S, 2>(&data[2 * d1 + d2..], [2, 4], forces, &mut out[2 * x1 + x2..], f);
+    let o = from_group * x1;
+    for (g, dof) in [(0, 0), (1, 3)].into_iter().skip(from_group) {
+        group_forces::<S, 1>(&data[g * d1..(g + 1) * d1], [dof], forces, &mut out[g * x1 - o..(g + 1) * x1 - o], f);
+    }
+    group_forces::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], forces, &mut out[2 * x1 - o..2 * x1 + x2 - o], f);
+    group_forces::<S, 2>(&data[2 * d1 + d2..], [2, 4], forces, &mut out[2 * x1 + x2 - o..], f);
 }
 
 /// One group's part of [`interior_forces`].
@@ -546,11 +623,14 @@ impl PreparedFrame {
         let axial: Vec<f64> = static_result.member_forces.iter().map(|f| f[6]).collect();
         let sub = Subdivided::new(self, &axial, opts.subdivisions, opts.torsion)?;
         let n = sub.n();
-        // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric form)
+        // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric
+        // form), without its null-space rows
         let mut start = start_vector(n);
         sub.w_inv(&mut start, 1);
+        let start = sub.compact(&start, 1);
         let mut ends = vec![0.0; sub.n_end];
         let mut result = lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(x, y, &mut ends), opts.modes);
+        result.vectors = sub.expand(&result.vectors, result.mu.len());
         sub.w_inv_t(&mut result.vectors, result.mu.len());
         let n_interior = sub.n_chains * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result
