@@ -178,13 +178,14 @@ fn euler_column_buckling() {
     assert!(rel(t.factors[0], torsional) < 1e-6, "{} vs {torsional}", t.factors[0]);
 }
 
-/// Buckling with `s` subdivisions (interior nodes condensed onto the static factor) must equal
+/// Buckling with `s` subdivisions (interior nodes condensed onto the static factor, their axial
+/// and, with the torsional term omitted, twist rows left out of the Lanczos vectors) must equal
 /// buckling of the explicitly subdivided model with one element per member.
 #[test]
 fn subdivided_buckling_equals_the_explicitly_subdivided_model() {
     let (mesh, opts) = case_study_options();
     let (model, _) = build_frame_model(mesh, &opts).unwrap();
-    for parts in [2usize, 3] {
+    for (parts, torsion) in [(2usize, KgTorsion::Omit), (3, KgTorsion::Omit), (2, KgTorsion::PolarRadius)] {
         let mut split = model.clone();
         split.members.clear();
         for m in &model.members {
@@ -203,21 +204,40 @@ fn subdivided_buckling_equals_the_explicitly_subdivided_model() {
             }
         }
         let modes = 4;
-        let implicit = BucklingOptions { modes, subdivisions: parts, ..Default::default() };
-        let explicit = BucklingOptions { modes, subdivisions: 1, ..Default::default() };
+        let implicit = BucklingOptions { modes, subdivisions: parts, torsion, case: 0 };
+        let explicit = BucklingOptions { modes, subdivisions: 1, torsion, case: 0 };
         let a = analyze_frame(&model, &implicit).unwrap().buckling.unwrap();
         let b = analyze_frame(&split, &explicit).unwrap().buckling.unwrap();
         assert_eq!(a.n_dofs, b.n_dofs);
         assert_eq!(a.factors.len(), modes);
         for (x, y) in a.factors.iter().zip(&b.factors) {
-            assert!(rel(*x, *y) < 1e-8, "{parts} parts: {x} vs {y}");
+            assert!(rel(*x, *y) < 1e-8, "{parts} parts, {torsion:?}: {x} vs {y}");
         }
-        // the same first mode (up to sign, which both normalise to a largest translation of +1),
-        // at the original nodes and at the interior nodes (both list them member by member)
+        // the same first mode at the original nodes and at the interior nodes (both list them
+        // member by member), scaled to a largest component of +1: the translations of a
+        // bending mode; with the torsional term the first modes are member twists whose
+        // translations are round-off, so all six components
         let (ma, mb) = (&a.modes[0], &b.modes[0]);
         assert_eq!(ma.len(), mb.len());
-        let worst = ma.iter().zip(mb).flat_map(|(p, q)| (0..3).map(move |k| (p[k] - q[k]).abs())).fold(0.0, f64::max);
-        assert!(worst < 1e-5, "{parts} parts: mode difference {worst}");
+        let components = if torsion == KgTorsion::Omit { 0..3 } else { 0..6 };
+        let scaled =
+            |m: &[[f64; 6]]| {
+                let big = m.iter().flat_map(|d| d[components.clone()].to_vec()).fold(0.0, |a: f64, v| {
+                    if v.abs() > a.abs() {
+                        v
+                    } else {
+                        a
+                    }
+                });
+                m.iter().map(|d| d.map(|v| v / big)).collect::<Vec<_>>()
+            };
+        let (sa, sb) = (scaled(ma), scaled(mb));
+        let worst = sa
+            .iter()
+            .zip(&sb)
+            .flat_map(|(p, q)| components.clone().map(move |k| (p[k] - q[k]).abs()))
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-5, "{parts} parts, {torsion:?}: mode difference {worst}");
     }
 }
 
