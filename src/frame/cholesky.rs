@@ -150,6 +150,9 @@ fn assemble(symbolic: &SymbolicSupernodalCholesky<usize>, a: LowerCsc<'_>) -> Ve
                 column[if i < end[s] { i - begin[s] } else { local[i] }] += v;
             }
         }
+        // so that an entry outside the next supernode's structure panics instead of landing
+        // somewhere
+        below.iter().for_each(|&r| local[r] = usize::MAX);
     }
     l
 }
@@ -308,6 +311,39 @@ mod tests {
                 assert!((x - y).abs() <= 1e-14 * big);
             }
         }
+    }
+
+    /// An entry outside the symbolic structure is refused with a panic, not added somewhere: here
+    /// a row that an earlier supernode's pattern holds but the entry's own supernode's does not.
+    #[test]
+    #[should_panic(expected = "out of bounds")]
+    fn an_entry_outside_the_structure_panics() {
+        let (dense, col_ptr, row_idx, values) = grid_matrix(5, 2);
+        let n = dense.len();
+        let symbolic = symbolic_of(n, &col_ptr, &row_idx);
+        let s = supernodal(&symbolic);
+        let (begin, end) = (s.supernode_begin(), s.supernode_end());
+        let pattern = |k: usize| &s.row_idx()[s.col_ptr_for_row_idx()[k]..s.col_ptr_for_row_idx()[k + 1]];
+        let (column, row) = (1..s.n_supernodes())
+            .find_map(|k| {
+                let stale = (0..k).flat_map(|e| pattern(e).iter().copied());
+                stale.filter(|&r| r >= end[k] && !pattern(k).contains(&r)).map(|r| (begin[k], r)).next()
+            })
+            .expect("some supernode misses a row an earlier one has");
+        let (mut ptr, mut rows, mut vals) = (vec![0], Vec::new(), Vec::new());
+        for j in 0..n {
+            let range = col_ptr[j]..col_ptr[j + 1];
+            let mut entries: Vec<(usize, f64)> =
+                row_idx[range.clone()].iter().copied().zip(values[range].iter().copied()).collect();
+            if j == column {
+                entries.push((row, 1.0));
+                entries.sort_by_key(|e| e.0);
+            }
+            rows.extend(entries.iter().map(|e| e.0));
+            vals.extend(entries.iter().map(|e| e.1));
+            ptr.push(rows.len());
+        }
+        let _ = factorize(s, LowerCsc { col_ptr: &ptr, row_idx: &rows, values: &vals });
     }
 
     /// A matrix that is not positive definite is refused at the first bad pivot: a zero
