@@ -59,6 +59,30 @@ impl DofMap {
         DofMap { index, n_free: next as usize, first, n_node_free, order, adj_ptr, adj_idx }
     }
 
+    /// The graph of the nodes with free DOFs, numbered by their place in the elimination order.
+    pub fn elimination_graph(&self) -> EliminationGraph {
+        let mut place = vec![usize::MAX; self.first.len()];
+        for (p, &node) in self.order.iter().enumerate() {
+            place[node as usize] = p;
+        }
+        let mut graph = EliminationGraph {
+            width: self.order.iter().map(|&node| self.n_node_free[node as usize] as usize).collect(),
+            first: self.order.iter().map(|&node| self.first[node as usize] as usize).collect(),
+            ptr: vec![0],
+            idx: Vec::with_capacity(self.adj_idx.len()),
+            split: Vec::with_capacity(self.order.len()),
+        };
+        for (p, &node) in self.order.iter().enumerate() {
+            let start = graph.idx.len();
+            let neighbours = &self.adj_idx[self.adj_ptr[node as usize]..self.adj_ptr[node as usize + 1]];
+            graph.idx.extend(neighbours.iter().map(|&i| place[i as usize]).filter(|&q| q != usize::MAX));
+            graph.idx[start..].sort_unstable();
+            graph.split.push(start + graph.idx[start..].partition_point(|&q| q < p));
+            graph.ptr.push(graph.idx.len());
+        }
+        graph
+    }
+
     /// The 12 equation numbers of an element.
     pub fn element_dofs(&self, e: &Element) -> [u32; 12] {
         let mut d = [RESTRAINED; 12];
@@ -68,6 +92,30 @@ impl DofMap {
             }
         }
         d
+    }
+}
+
+/// The nodes with free DOFs as places `0..` in elimination order: each one's free DOFs (`width`),
+/// its first equation (`first`; its DOFs are consecutive) and its neighbours' places, sorted.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct EliminationGraph {
+    pub width: Vec<usize>,
+    pub first: Vec<usize>,
+    ptr: Vec<usize>,
+    idx: Vec<usize>,
+    /// Per place, where its later neighbours start.
+    split: Vec<usize>,
+}
+
+impl EliminationGraph {
+    /// Neighbours eliminated before place `p`.
+    pub fn earlier(&self, p: usize) -> &[usize] {
+        &self.idx[self.ptr[p]..self.split[p]]
+    }
+
+    /// Neighbours eliminated after place `p`.
+    pub fn later(&self, p: usize) -> &[usize] {
+        &self.idx[self.split[p]..self.ptr[p + 1]]
     }
 }
 
@@ -161,20 +209,11 @@ struct ElementSlots {
 /// order. So entry `(r, c)`, `r >= c`, sits at `col_ptr[c] + r - c` when both DOFs belong to `q`,
 /// and at `col_ptr[c] + r - c + cross` when `r` belongs to a neighbour `p` of an element, with
 /// `cross = end(q) + (rows of the neighbours of q before p) - first(p)` per element.
-///
-/// `symbolic_col_ptr` / `symbolic_row_idx` (upper triangle) are a skeleton with the same Cholesky
-/// fill, about six times smaller, for the symbolic analysis: in lower-triangle terms only the
-/// first column of each node holds entries (its node's rows and every later neighbour's rows). Its
-/// elimination tree runs through the node's DOFs in turn, so each later column inherits the
-/// structure of the first and the factor's node blocks come out dense, exactly as for the full
-/// pattern (a test compares the two symbolic factorisations).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Pattern {
     pub n: usize,
     pub col_ptr: Vec<usize>,
     pub row_idx: Vec<usize>,
-    pub symbolic_col_ptr: Vec<usize>,
-    pub symbolic_row_idx: Vec<usize>,
     element_slots: Vec<ElementSlots>,
 }
 
@@ -206,12 +245,10 @@ impl Pattern {
             .sum();
         let mut col_ptr = vec![0usize; n + 1];
         let mut row_idx = Vec::with_capacity(nnz);
-        let mut symbolic_col_ptr = vec![0usize; n + 1];
-        let mut symbolic_row_idx = Vec::with_capacity(n + n * dofs.adj_idx.len() / nn.max(1));
         for &j in &dofs.order {
             let ju = j as usize;
             let (f, m) = (dofs.first[ju] as usize, nf(j));
-            let (earlier, later) = (&nb_idx[nb_ptr[ju]..split[ju]], &nb_idx[split[ju]..nb_ptr[ju + 1]]);
+            let later = &nb_idx[split[ju]..nb_ptr[ju + 1]];
             for k in 0..m {
                 row_idx.extend(f + k..f + m);
                 for &i in later {
@@ -219,14 +256,6 @@ impl Pattern {
                     row_idx.extend(fi..fi + nf(i));
                 }
                 col_ptr[f + k + 1] = row_idx.len();
-                // skeleton column: the first DOF of every earlier neighbour, the node's first DOF,
-                // the diagonal (see `symbolic_col_ptr`)
-                symbolic_row_idx.extend(earlier.iter().map(|&i| dofs.first[i as usize] as usize));
-                if k > 0 {
-                    symbolic_row_idx.push(f);
-                }
-                symbolic_row_idx.push(f + k);
-                symbolic_col_ptr[f + k + 1] = symbolic_row_idx.len();
             }
         }
         let element_slots = elements
@@ -247,7 +276,7 @@ impl Pattern {
                 ElementSlots { dofs: dofs.element_dofs(el), cross }
             })
             .collect();
-        Pattern { n, col_ptr, row_idx, symbolic_col_ptr, symbolic_row_idx, element_slots }
+        Pattern { n, col_ptr, row_idx, element_slots }
     }
 
     /// Number of stored (lower-triangle) entries.

@@ -1,5 +1,5 @@
-//! Numeric supernodal Cholesky factorisation `A = L L^T`, right-looking, on faer's symbolic
-//! structure (the storage [`super::trisolve`] reads: supernode `s` owns columns
+//! Numeric supernodal Cholesky factorisation `A = L L^T`, right-looking, on the structure of
+//! [`super::supernodes`] (the storage [`super::trisolve`] reads: supernode `s` owns columns
 //! `begin[s]..end[s]` and a column-major block, its diagonal triangle on top of its pattern's rows).
 //!
 //! Supernodes are taken in column order. Once a supernode's columns hold all their updates it is
@@ -18,11 +18,11 @@
 //! products in the same order with the same dense kernels: on those grids and the case-study mesh
 //! the two factors are bit-identical.
 
+use super::supernodes::Supernodes;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::{cholesky_in_place, cholesky_in_place_scratch, LltError};
 use faer::linalg::matmul::triangular::{matmul, BlockStructure};
 use faer::linalg::triangular_solve::solve_lower_triangular_in_place;
-use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
 use faer::{Accum, MatMut, Par};
 
 /// The lower triangle of a symmetric matrix in compressed columns: column `j` has the rows
@@ -43,7 +43,7 @@ pub(crate) struct LowerCsc<'a> {
 ///
 /// # Panics
 /// When `a` does not fit the symbolic structure (a row outside it, or too few columns).
-pub(crate) fn factorize(symbolic: &SymbolicSupernodalCholesky<usize>, a: LowerCsc<'_>) -> Result<Vec<f64>, usize> {
+pub(crate) fn factorize(symbolic: &Supernodes, a: LowerCsc<'_>) -> Result<Vec<f64>, usize> {
     let n = symbolic.nrows();
     let ns = symbolic.n_supernodes();
     let (begin, end) = (symbolic.supernode_begin(), symbolic.supernode_end());
@@ -130,7 +130,7 @@ pub(crate) fn factorize(symbolic: &SymbolicSupernodalCholesky<usize>, a: LowerCs
 
 /// The factor's storage with the entries of `a` in place (the rest zero), built one supernode's
 /// block at a time so that each is written while it is in cache.
-fn assemble(symbolic: &SymbolicSupernodalCholesky<usize>, a: LowerCsc<'_>) -> Vec<f64> {
+fn assemble(symbolic: &Supernodes, a: LowerCsc<'_>) -> Vec<f64> {
     let (begin, end) = (symbolic.supernode_begin(), symbolic.supernode_end());
     let (val_ptr, row_ptr) = (symbolic.col_ptr_for_val(), symbolic.col_ptr_for_row_idx());
     let mut l = Vec::with_capacity(symbolic.len_val());
@@ -242,15 +242,15 @@ mod tests {
         factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).unwrap()
     }
 
-    fn supernodal(s: &SymbolicCholesky<usize>) -> &SymbolicSupernodalCholesky<usize> {
+    fn supernodal(s: &SymbolicCholesky<usize>) -> Supernodes {
         match s.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => s,
+            SymbolicCholeskyRaw::Supernodal(s) => Supernodes::from_faer(s),
             SymbolicCholeskyRaw::Simplicial(_) => panic!("forced supernodal"),
         }
     }
 
     /// The dense lower-triangular L of a supernodal factor.
-    fn dense_factor(s: &SymbolicSupernodalCholesky<usize>, l: &[f64]) -> Vec<Vec<f64>> {
+    fn dense_factor(s: &Supernodes, l: &[f64]) -> Vec<Vec<f64>> {
         let n = s.nrows();
         let mut d = vec![vec![0.0; n]; n];
         let (begin, end) = (s.supernode_begin(), s.supernode_end());
@@ -276,7 +276,7 @@ mod tests {
             let (dense, col_ptr, row_idx, values) = grid_matrix(k, b);
             let n = dense.len();
             let symbolic = symbolic_of(n, &col_ptr, &row_idx);
-            let s = supernodal(&symbolic);
+            let s = &supernodal(&symbolic);
             assert!(s.n_supernodes() > 4 && s.n_supernodes() < n, "several supernodes, some wide");
             let a = LowerCsc { col_ptr: &col_ptr, row_idx: &row_idx, values: &values };
             let l = factorize(s, a).unwrap();
@@ -321,7 +321,7 @@ mod tests {
         let (dense, col_ptr, row_idx, values) = grid_matrix(5, 2);
         let n = dense.len();
         let symbolic = symbolic_of(n, &col_ptr, &row_idx);
-        let s = supernodal(&symbolic);
+        let s = &supernodal(&symbolic);
         let (begin, end) = (s.supernode_begin(), s.supernode_end());
         let pattern = |k: usize| &s.row_idx()[s.col_ptr_for_row_idx()[k]..s.col_ptr_for_row_idx()[k + 1]];
         let (column, row) = (1..s.n_supernodes())
@@ -353,7 +353,7 @@ mod tests {
         let (dense, col_ptr, row_idx, values) = grid_matrix(5, 2);
         let n = dense.len();
         let symbolic = symbolic_of(n, &col_ptr, &row_idx);
-        let s = supernodal(&symbolic);
+        let s = &supernodal(&symbolic);
         let diagonal = |j: usize| col_ptr[j];
         let mut zero = values.clone();
         zero[diagonal(17)] = 0.0;

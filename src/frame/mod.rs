@@ -29,6 +29,7 @@ pub mod material;
 pub mod model;
 pub mod section;
 pub mod solve;
+mod supernodes;
 pub mod supports;
 pub mod svg;
 mod trisolve;

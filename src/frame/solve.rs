@@ -5,16 +5,10 @@ use super::assemble::{DofMap, Pattern, RESTRAINED};
 use super::cholesky::{self, LowerCsc};
 use super::element::{mat_vec, Element};
 use super::model::{FrameModel, LoadCase, Member, Support};
+use super::supernodes::Supernodes;
 use super::supports::check_rigid_body_restraint;
 use super::trisolve::{self, Direction};
 use crate::error::{Error, Result};
-use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
-use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
-};
-use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::SymbolicSparseColMatRef;
-use faer::Side;
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -28,19 +22,10 @@ const PIVOT_TOLERANCE: f64 = 1e-13;
 /// at `eps |K| |u| / |F|`, around 1e-8.
 const BACKWARD_ERROR_TOLERANCE: f64 = 1e-9;
 
-/// The supernodal structure of a symbolic factorisation from [`Factor::analyse`] (which only
-/// returns supernodal ones).
-fn supernodal(symbolic: &SymbolicCholesky<usize>) -> &SymbolicSupernodalCholesky<usize> {
-    match symbolic.raw() {
-        SymbolicCholeskyRaw::Supernodal(s) => s,
-        SymbolicCholeskyRaw::Simplicial(_) => unreachable!("Factor::analyse only returns supernodal factors"),
-    }
-}
-
 /// Sparse LL^T factor of a symmetric positive definite matrix, scaled to unit diagonal
 /// (`K = S^-1 Ks S^-1`, `S = diag(1 / sqrt(K_ii))`) for a meaningful pivot test.
 pub(crate) struct Factor {
-    symbolic: Arc<SymbolicCholesky<usize>>,
+    symbolic: Arc<Supernodes>,
     l_values: Vec<f64>,
     scale: Vec<f64>,
     /// The scaled matrix `Ks` (lower triangle on the pattern), kept for residuals.
@@ -48,35 +33,18 @@ pub(crate) struct Factor {
 }
 
 impl Factor {
-    /// Symbolic analysis of `pattern` (already in elimination order): done once per topology.
-    pub fn analyse(pattern: &Pattern) -> Result<Arc<SymbolicCholesky<usize>>> {
-        let (cp, ri) = (&pattern.symbolic_col_ptr, &pattern.symbolic_row_idx);
-        let sym = SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, cp, None, ri);
-        // Frame matrices come in dense 6 x 6 node blocks: the supernodal factorisation (dense kernels
-        // on column blocks) beats the simplicial one already for a few hundred nodes (measured 4x on
-        // the case-study grid), so it is forced rather than left to faer's flop-ratio heuristic.
-        let params = CholeskySymbolicParams {
-            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-            ..Default::default()
-        };
-        let symbolic =
-            factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).map_err(|e| {
-                Error::SingularFrame { node: 0, dof: 0, reason: format!("symbolic factorisation failed: {e:?}") }
-            })?;
-        match symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(_) => Ok(Arc::new(symbolic)),
-            SymbolicCholeskyRaw::Simplicial(_) => Err(Error::SingularFrame {
-                node: 0,
-                dof: 0,
-                reason: "the sparse Cholesky did not take the (forced) supernodal path".into(),
-            }),
-        }
+    /// Symbolic analysis of the stiffness matrix numbered by `dofs` (on its node graph, see
+    /// [`Supernodes`]): done once per topology. Frame matrices come in dense node blocks, so the
+    /// factor is always supernodal (dense kernels on column blocks; 4x faster than a simplicial
+    /// factorisation already on the case-study grid).
+    pub fn analyse(dofs: &DofMap) -> Arc<Supernodes> {
+        Arc::new(Supernodes::analyse(dofs))
     }
 
     /// Numeric factorisation of the matrix with lower-triangle `values` on `pattern`.
     /// `dof_owner[i]` = global node DOF `6 n + k` of equation `i`, for error messages.
     pub fn new(
-        symbolic: Arc<SymbolicCholesky<usize>>,
+        symbolic: Arc<Supernodes>,
         pattern: &Pattern,
         mut values: Vec<f64>,
         dof_owner: &[usize],
@@ -108,8 +76,7 @@ impl Factor {
         let scaled = values;
         let a = LowerCsc { col_ptr: &pattern.col_ptr, row_idx: &pattern.row_idx, values: &scaled };
         let mechanism = "the stiffness matrix is singular there: a mechanism (check supports and connectivity)";
-        let l_values =
-            cholesky::factorize(supernodal(&symbolic), a).map_err(|index| singular(index.min(n - 1), mechanism))?;
+        let l_values = cholesky::factorize(&symbolic, a).map_err(|index| singular(index.min(n - 1), mechanism))?;
         let factor = Factor { symbolic, l_values, scale, scaled };
         if let Some((i, _)) = factor.pivots().into_iter().enumerate().find(|&(_, d)| d.is_nan() || d <= PIVOT_TOLERANCE)
         {
@@ -121,29 +88,21 @@ impl Factor {
     /// Squared diagonal of L in pivot order (the pivots of the scaled matrix, in (0, 1]).
     fn pivots(&self) -> Vec<f64> {
         let mut d = vec![0.0; self.scale.len()];
-        let l = self.supernodal();
-        for k in 0..l.symbolic().n_supernodes() {
-            let node = l.supernode(k);
-            let v = node.val();
-            for c in 0..v.ncols() {
-                d[node.start() + c] = v[(c, c)] * v[(c, c)];
+        let s = &self.symbolic;
+        let (begin, end, val_ptr) = (s.supernode_begin(), s.supernode_end(), s.col_ptr_for_val());
+        for k in 0..s.n_supernodes() {
+            let height = (val_ptr[k + 1] - val_ptr[k]) / (end[k] - begin[k]);
+            for c in 0..end[k] - begin[k] {
+                let v = self.l_values[val_ptr[k] + c * height + c];
+                d[begin[k] + c] = v * v;
             }
         }
         d
     }
 
-    /// The factor as faer's supernodal `L` (the symbolic analysis only accepts that path).
-    fn supernodal(&self) -> SupernodalLltRef<'_, usize, f64> {
-        SupernodalLltRef::new(self.supernodal_symbolic(), &self.l_values)
-    }
-
-    fn supernodal_symbolic(&self) -> &SymbolicSupernodalCholesky<usize> {
-        supernodal(&self.symbolic)
-    }
-
     /// The factor for [`trisolve::solve`].
     fn triangular(&self) -> trisolve::Factor<'_> {
-        trisolve::Factor { symbolic: self.supernodal_symbolic(), values: &self.l_values }
+        trisolve::Factor { symbolic: &self.symbolic, values: &self.l_values }
     }
 
     /// `X = L_K^-1 X` for the `k` columns of a column-major block, where `K = L_K L_K^T` with
@@ -305,7 +264,7 @@ impl PreparedFrame {
             return Err(Error::FrameModelInvalid { reason: "every DOF is restrained: nothing to analyse".into() });
         }
         let pattern = Pattern::new(&dofs, &elements);
-        let symbolic = Factor::analyse(&pattern)?;
+        let symbolic = Factor::analyse(&dofs);
         let values = pattern.assemble(elements.len(), |e| elements[e].global_stiffness());
         let factor = Factor::new(symbolic, &pattern, values, &dof_owners(&dofs))?;
         Ok(PreparedFrame {
@@ -521,61 +480,5 @@ fn accumulate_resultant(total: &mut [f64; 6], p: [f64; 3], f: &[f64]) {
     for k in 0..3 {
         total[k] += f[k];
         total[3 + k] += f[3 + k] + m[k];
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::frame::{build_frame_model, StructureOptions, SupportKind, SupportSpec};
-
-    /// The skeleton pattern the symbolic analysis reads must give the same factor structure as the
-    /// full pattern (supernodes, row structure, size), with hinged and with fixed supports.
-    #[test]
-    fn skeleton_symbolic_equals_the_full_pattern_symbolic() {
-        let s = crate::surfaces::builtin_cached("case-study").unwrap();
-        for kind in [SupportKind::Hinged, SupportKind::Fixed] {
-            let opts = StructureOptions {
-                model_unit_m: s.model_unit_m,
-                supports: SupportSpec::Points(s.supports.clone()),
-                support_kind: kind,
-                ..Default::default()
-            };
-            let (model, _) = build_frame_model(&s.mesh, &opts).unwrap();
-            let elements = model.elements().unwrap();
-            let dofs = DofMap::new(model.nodes.len(), &model.supports, &elements);
-            let pattern = Pattern::new(&dofs, &elements);
-            let skeleton = Factor::analyse(&pattern).unwrap();
-            // the full upper triangle: the transpose of the lower pattern
-            let n = pattern.n;
-            let mut columns = vec![Vec::new(); n];
-            for j in 0..n {
-                for &i in &pattern.row_idx[pattern.col_ptr[j]..pattern.col_ptr[j + 1]] {
-                    columns[i].push(j);
-                }
-            }
-            let mut col_ptr = vec![0usize];
-            let mut row_idx = Vec::new();
-            for c in &columns {
-                row_idx.extend(c);
-                col_ptr.push(row_idx.len());
-            }
-            assert!(row_idx.len() > 3 * pattern.symbolic_row_idx.len(), "the skeleton is much smaller");
-            let sym = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
-            let params = CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-                ..Default::default()
-            };
-            let full = factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).unwrap();
-            let (SymbolicCholeskyRaw::Supernodal(a), SymbolicCholeskyRaw::Supernodal(b)) = (skeleton.raw(), full.raw())
-            else {
-                panic!("both supernodal");
-            };
-            assert_eq!(a.supernode_begin(), b.supernode_begin());
-            assert_eq!(a.col_ptr_for_row_idx(), b.col_ptr_for_row_idx());
-            assert_eq!(a.row_idx(), b.row_idx());
-            assert_eq!(a.col_ptr_for_val(), b.col_ptr_for_val());
-            assert_eq!(skeleton.len_val(), full.len_val());
-        }
     }
 }

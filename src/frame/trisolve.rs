@@ -1,4 +1,5 @@
-//! Triangular solves `L x = b` and `L^T x = b` with a supernodal Cholesky factor (faer's storage:
+//! Triangular solves `L x = b` and `L^T x = b` with a supernodal Cholesky factor (the storage of
+//! [`super::supernodes`], the same as faer's:
 //! supernode `s` owns columns `begin[s]..end[s]` and a column-major block of values, its dense
 //! lower-triangular diagonal block on top of the rows of its pattern).
 //!
@@ -15,7 +16,7 @@
 //! multiplies and adds, no fused multiply-add, dot products in four fixed partial sums), so the
 //! AVX2 build of the loops (chosen at run time) gives the same bits as the portable one.
 
-use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
+use super::supernodes::Supernodes;
 
 /// One supernode: its first column, its number of columns, its block of values (column-major,
 /// [`Supernode::rows`] per column) and its pattern (the rows below its diagonal triangle).
@@ -62,7 +63,7 @@ fn supernodes(l: Factor<'_>) -> impl DoubleEndedIterator<Item = Supernode<'_>> +
 }
 
 /// Length of the work buffer: the rows of the largest supernode's block.
-fn work_len(symbolic: &SymbolicSupernodalCholesky<usize>) -> usize {
+fn work_len(symbolic: &Supernodes) -> usize {
     let row_ptr = symbolic.col_ptr_for_row_idx();
     (0..symbolic.n_supernodes())
         .map(|s| symbolic.supernode_end()[s] - symbolic.supernode_begin()[s] + row_ptr[s + 1] - row_ptr[s])
@@ -70,10 +71,10 @@ fn work_len(symbolic: &SymbolicSupernodalCholesky<usize>) -> usize {
         .unwrap_or(0)
 }
 
-/// A supernodal factor: faer's symbolic structure and the values on it (`symbolic.len_val()`).
+/// A supernodal factor: its structure and the values on it (`symbolic.len_val()`).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Factor<'a> {
-    pub symbolic: &'a SymbolicSupernodalCholesky<usize>,
+    pub symbolic: &'a Supernodes,
     pub values: &'a [f64],
 }
 
@@ -352,9 +353,9 @@ mod tests {
         (a, symbolic, l)
     }
 
-    fn supernodal(symbolic: &SymbolicCholesky<usize>) -> &SymbolicSupernodalCholesky<usize> {
+    fn supernodal(symbolic: &SymbolicCholesky<usize>) -> Supernodes {
         match symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => s,
+            SymbolicCholeskyRaw::Supernodal(s) => Supernodes::from_faer(s),
             SymbolicCholeskyRaw::Simplicial(_) => panic!("forced supernodal"),
         }
     }
@@ -368,7 +369,7 @@ mod tests {
     #[test]
     fn solves_match_dense_triangular_solves() {
         let (a, symbolic, l) = factored(60);
-        let s = supernodal(&symbolic);
+        let s = &supernodal(&symbolic);
         let factor = Factor { symbolic: s, values: &l };
         assert!(s.n_supernodes() > 5, "several supernodes: {}", s.n_supernodes());
         // both the four-column passes and the shorter last block run
@@ -403,7 +404,7 @@ mod tests {
     #[test]
     fn a_block_of_columns_equals_the_columns_one_by_one() {
         let (a, symbolic, l) = factored(45);
-        let s = supernodal(&symbolic);
+        let s = &supernodal(&symbolic);
         let factor = Factor { symbolic: s, values: &l };
         let (n, k, stride) = (a.nrows(), 3, a.nrows() + 2);
         let mut x = block(n, k, stride);
@@ -423,7 +424,7 @@ mod tests {
     #[test]
     fn vector_and_portable_builds_agree_bit_for_bit() {
         let (a, symbolic, l) = factored(80);
-        let s = supernodal(&symbolic);
+        let s = &supernodal(&symbolic);
         let factor = Factor { symbolic: s, values: &l };
         let n = a.nrows();
         let mut work = vec![0.0; work_len(s)];
@@ -441,6 +442,6 @@ mod tests {
     fn a_short_block_is_refused() {
         let (a, symbolic, l) = factored(10);
         let mut x = vec![0.0; a.nrows() - 1];
-        solve(Factor { symbolic: supernodal(&symbolic), values: &l }, &mut x, 1, a.nrows(), Direction::Forward);
+        solve(Factor { symbolic: &supernodal(&symbolic), values: &l }, &mut x, 1, a.nrows(), Direction::Forward);
     }
 }
