@@ -19,7 +19,7 @@
 //!   (wider dense blocks run faster; Ashcraft & Grimes, *The influence of relaxed supernode
 //!   partitions on the multifrontal method*, ACM TOMS 15 (1989)).
 
-use super::assemble::DofMap;
+use super::assemble::{DofMap, EliminationGraph};
 
 /// Relaxed amalgamation: a supernode and its parent merge when the merged block has at most
 /// `.0` columns and at most the share `.1` of its stored entries are explicit zeros (the first
@@ -53,106 +53,25 @@ impl Supernodes {
     /// supernodes only).
     pub fn analyse_with(dofs: &DofMap, relax: &[(usize, f64)]) -> Self {
         let graph = dofs.elimination_graph();
-        let m = graph.width.len();
-        // elimination tree (Liu), with path compression through `ancestor`
-        let (mut parent, mut ancestor) = (vec![NONE; m], vec![NONE; m]);
-        for p in 0..m {
-            for &q in graph.earlier(p) {
-                let mut r = q;
-                while ancestor[r] != NONE && ancestor[r] != p {
-                    let next = ancestor[r];
-                    ancestor[r] = p;
-                    r = next;
-                }
-                if ancestor[r] == NONE {
-                    ancestor[r] = p;
-                    parent[r] = p;
-                }
-            }
-        }
-        let mut children = vec![Vec::new(); m];
-        for (c, &p) in parent.iter().enumerate() {
-            if p != NONE {
-                children[p].push(c);
-            }
-        }
-        // column structures: later neighbours and the children's structures (without the node)
-        let (mut structure_ptr, mut structure) = (vec![0usize], Vec::new());
-        let mut seen = vec![NONE; m];
-        for p in 0..m {
-            let start = structure.len();
-            seen[p] = p;
-            for &q in graph.later(p) {
-                if seen[q] != p {
-                    seen[q] = p;
-                    structure.push(q);
-                }
-            }
-            for &c in &children[p] {
-                for i in structure_ptr[c]..structure_ptr[c + 1] {
-                    let q = structure[i];
-                    if seen[q] != p {
-                        seen[q] = p;
-                        structure.push(q);
-                    }
-                }
-            }
-            structure[start..].sort_unstable();
-            structure_ptr.push(structure.len());
-        }
-        let rows_of =
-            |p: usize| structure[structure_ptr[p]..structure_ptr[p + 1]].iter().map(|&q| graph.width[q]).sum();
-        // fundamental supernodes as node ranges [first, last]
-        let mut nodes: Vec<(usize, usize)> = Vec::new();
-        for p in 0..m {
-            let joins = p > 0
-                && parent[p - 1] == p
-                && children[p].len() == 1
-                && structure_ptr[p] - structure_ptr[p - 1] == structure_ptr[p + 1] - structure_ptr[p] + 1;
-            match nodes.last_mut() {
-                Some(last) if joins => last.1 = p,
-                _ => nodes.push((p, p)),
-            }
-        }
-        // relaxed amalgamation, children first: (first node, last node, columns, zeros) per
-        // supernode, a merged child folded into its parent's entry
-        let columns = |(a, b): (usize, usize)| graph.width[a..=b].iter().sum::<usize>();
-        let stored = |cols: usize, rows: usize| cols * (cols + 1) / 2 + cols * rows;
-        let mut merged: Vec<(usize, usize, usize, usize)> = Vec::with_capacity(nodes.len());
-        for &(a, b) in &nodes {
-            let (cols, rows) = (columns((a, b)), rows_of(b));
-            let mut current = (a, b, cols, 0usize);
-            if let Some(&(ca, cb, c_cols, c_zeros)) = merged.last() {
-                // the previous supernode is a child of this one and directly before it
-                if parent[cb] == a {
-                    let all = cols + c_cols;
-                    let c_rows = rows_of(cb);
-                    let zeros = c_zeros + stored(all, rows) - stored(c_cols, c_rows) - stored(cols, rows);
-                    let limit = stored(all, rows) as f64;
-                    if relax.iter().any(|&(width, share)| all <= width && zeros as f64 <= share * limit) {
-                        merged.pop();
-                        current = (ca, b, all, zeros);
-                    }
-                }
-            }
-            merged.push(current);
-        }
+        let parent = elimination_tree(&graph);
+        let structures = ColumnStructures::new(&graph, &parent);
+        let supernodes = amalgamate(&graph, &parent, &structures, relax);
         // blow the node ranges up to DOFs
         let mut out = Supernodes {
             n: dofs.n_free,
-            begin: Vec::with_capacity(merged.len() + 1),
+            begin: Vec::with_capacity(supernodes.len() + 1),
             row_ptr: vec![0],
             row_idx: Vec::new(),
             val_ptr: vec![0],
         };
-        for &(a, b, cols, _) in &merged {
-            out.begin.push(graph.first[a]);
-            for &q in &structure[structure_ptr[b]..structure_ptr[b + 1]] {
+        for s in &supernodes {
+            out.begin.push(graph.first[s.first]);
+            for &q in structures.of(s.last) {
                 out.row_idx.extend(graph.first[q]..graph.first[q] + graph.width[q]);
             }
             out.row_ptr.push(out.row_idx.len());
-            let rows = out.row_ptr[out.row_ptr.len() - 1] - out.row_ptr[out.row_ptr.len() - 2];
-            out.val_ptr.push(out.val_ptr[out.val_ptr.len() - 1] + (cols + rows) * cols);
+            let rows = structures.rows(&graph, s.last);
+            out.val_ptr.push(out.val_ptr[out.val_ptr.len() - 1] + (s.columns + rows) * s.columns);
         }
         out.begin.push(dofs.n_free);
         out
@@ -211,6 +130,128 @@ impl Supernodes {
             val_ptr: s.col_ptr_for_val()[..=ns].to_vec(),
         }
     }
+}
+
+/// Parent of each place in the elimination tree ([`NONE`] for roots): Liu's algorithm, with path
+/// compression through `ancestor`.
+fn elimination_tree(graph: &EliminationGraph) -> Vec<usize> {
+    let m = graph.width.len();
+    let (mut parent, mut ancestor) = (vec![NONE; m], vec![NONE; m]);
+    for p in 0..m {
+        for &q in graph.earlier(p) {
+            let mut r = q;
+            while ancestor[r] != NONE && ancestor[r] != p {
+                let next = ancestor[r];
+                ancestor[r] = p;
+                r = next;
+            }
+            if ancestor[r] == NONE {
+                ancestor[r] = p;
+                parent[r] = p;
+            }
+        }
+    }
+    parent
+}
+
+/// Each place's column structure in `L`: the later places with a non-zero block, sorted.
+struct ColumnStructures {
+    ptr: Vec<usize>,
+    idx: Vec<usize>,
+    /// Children in the elimination tree.
+    children: Vec<usize>,
+}
+
+impl ColumnStructures {
+    /// A place's structure is its later neighbours and its children's structures without itself.
+    fn new(graph: &EliminationGraph, parent: &[usize]) -> Self {
+        let m = graph.width.len();
+        let mut children_of = vec![Vec::new(); m];
+        for (c, &p) in parent.iter().enumerate() {
+            if p != NONE {
+                children_of[p].push(c);
+            }
+        }
+        let (mut ptr, mut idx) = (vec![0usize], Vec::new());
+        let (mut seen, mut candidates) = (vec![NONE; m], Vec::new());
+        for p in 0..m {
+            let start = idx.len();
+            seen[p] = p;
+            let inherited = children_of[p].iter().flat_map(|&c| ptr[c]..ptr[c + 1]).map(|i| idx[i]);
+            candidates.clear();
+            candidates.extend(graph.later(p).iter().copied().chain(inherited));
+            for &q in &candidates {
+                if seen[q] != p {
+                    seen[q] = p;
+                    idx.push(q);
+                }
+            }
+            idx[start..].sort_unstable();
+            ptr.push(idx.len());
+        }
+        ColumnStructures { ptr, idx, children: children_of.iter().map(Vec::len).collect() }
+    }
+
+    fn of(&self, p: usize) -> &[usize] {
+        &self.idx[self.ptr[p]..self.ptr[p + 1]]
+    }
+
+    /// Rows (DOFs) of place `p`'s structure.
+    fn rows(&self, graph: &EliminationGraph, p: usize) -> usize {
+        self.of(p).iter().map(|&q| graph.width[q]).sum()
+    }
+}
+
+/// A supernode as a range of places, with its columns (DOFs) and the explicit zeros that
+/// amalgamation stored in it.
+struct NodeRange {
+    first: usize,
+    last: usize,
+    columns: usize,
+    zeros: usize,
+}
+
+/// Fundamental supernodes (a place joins the previous one when it is that one's parent, its only
+/// child, and its structure is the previous one's less itself), each merged into the supernode
+/// after it when that is its parent and `relax` allows the zeros (see [`RELAX`]); children come
+/// first, so merges chain up the tree.
+fn amalgamate(
+    graph: &EliminationGraph,
+    parent: &[usize],
+    structures: &ColumnStructures,
+    relax: &[(usize, f64)],
+) -> Vec<NodeRange> {
+    let m = graph.width.len();
+    let mut fundamental: Vec<(usize, usize)> = Vec::new();
+    for p in 0..m {
+        let joins = p > 0
+            && parent[p - 1] == p
+            && structures.children[p] == 1
+            && structures.of(p - 1).len() == structures.of(p).len() + 1;
+        match fundamental.last_mut() {
+            Some(last) if joins => last.1 = p,
+            _ => fundamental.push((p, p)),
+        }
+    }
+    let stored = |cols: usize, rows: usize| cols * (cols + 1) / 2 + cols * rows;
+    let mut merged: Vec<NodeRange> = Vec::with_capacity(fundamental.len());
+    for (first, last) in fundamental {
+        let columns = graph.width[first..=last].iter().sum::<usize>();
+        let rows = structures.rows(graph, last);
+        let mut current = NodeRange { first, last, columns, zeros: 0 };
+        if let Some(child) = merged.last().filter(|c| parent[c.last] == first) {
+            let all = columns + child.columns;
+            let child_stored = stored(child.columns, structures.rows(graph, child.last));
+            let zeros = child.zeros + stored(all, rows) - child_stored - stored(columns, rows);
+            let limit = stored(all, rows) as f64;
+            if relax.iter().any(|&(width, share)| all <= width && zeros as f64 <= share * limit) {
+                current = NodeRange { first: child.first, last, columns: all, zeros };
+                merged.pop();
+            }
+        }
+        merged.push(current);
+    }
+    merged
 }
 
 #[cfg(test)]
