@@ -20,15 +20,8 @@ pub(crate) struct DofMap {
     pub index: Vec<u32>,
     /// Number of free DOFs.
     pub n_free: usize,
-    /// First equation of each node (meaningless for a node without free DOFs).
-    first: Vec<u32>,
-    /// Free DOFs of each node.
-    n_node_free: Vec<u8>,
-    /// Nodes with free DOFs in elimination order.
-    order: Vec<u32>,
-    /// Node adjacency (members), CSR, sorted, without the node itself.
-    adj_ptr: Vec<usize>,
-    adj_idx: Vec<u32>,
+    /// The nodes with free DOFs in elimination order, with their neighbours.
+    pub graph: EliminationGraph,
 }
 
 impl DofMap {
@@ -44,11 +37,20 @@ impl DofMap {
         let (adj_ptr, adj_idx) = node_adjacency(n_nodes, elements);
         let order = node_ordering(&n_node_free, &adj_ptr, &adj_idx);
         let mut index = vec![RESTRAINED; 6 * n_nodes];
-        let mut first = vec![0u32; n_nodes];
         let mut next = 0u32;
-        for &node in &order {
+        let mut graph = EliminationGraph {
+            place: vec![usize::MAX; n_nodes],
+            width: Vec::with_capacity(order.len()),
+            first: Vec::with_capacity(order.len()),
+            ptr: vec![0],
+            idx: Vec::with_capacity(adj_idx.len()),
+            split: Vec::with_capacity(order.len()),
+        };
+        for (p, &node) in order.iter().enumerate() {
             let node = node as usize;
-            first[node] = next;
+            graph.place[node] = p;
+            graph.width.push(n_node_free[node] as usize);
+            graph.first.push(next as usize);
             for k in 0..6 {
                 if !fixed[6 * node + k] {
                     index[6 * node + k] = next;
@@ -56,31 +58,15 @@ impl DofMap {
                 }
             }
         }
-        DofMap { index, n_free: next as usize, first, n_node_free, order, adj_ptr, adj_idx }
-    }
-
-    /// The graph of the nodes with free DOFs, numbered by their place in the elimination order.
-    pub fn elimination_graph(&self) -> EliminationGraph {
-        let mut place = vec![usize::MAX; self.first.len()];
-        for (p, &node) in self.order.iter().enumerate() {
-            place[node as usize] = p;
-        }
-        let mut graph = EliminationGraph {
-            width: self.order.iter().map(|&node| self.n_node_free[node as usize] as usize).collect(),
-            first: self.order.iter().map(|&node| self.first[node as usize] as usize).collect(),
-            ptr: vec![0],
-            idx: Vec::with_capacity(self.adj_idx.len()),
-            split: Vec::with_capacity(self.order.len()),
-        };
-        for (p, &node) in self.order.iter().enumerate() {
+        for (p, &node) in order.iter().enumerate() {
             let start = graph.idx.len();
-            let neighbours = &self.adj_idx[self.adj_ptr[node as usize]..self.adj_ptr[node as usize + 1]];
-            graph.idx.extend(neighbours.iter().map(|&i| place[i as usize]).filter(|&q| q != usize::MAX));
+            let neighbours = &adj_idx[adj_ptr[node as usize]..adj_ptr[node as usize + 1]];
+            graph.idx.extend(neighbours.iter().map(|&i| graph.place[i as usize]).filter(|&q| q != usize::MAX));
             graph.idx[start..].sort_unstable();
             graph.split.push(start + graph.idx[start..].partition_point(|&q| q < p));
             graph.ptr.push(graph.idx.len());
         }
-        graph
+        DofMap { index, n_free: next as usize, graph }
     }
 
     /// The 12 equation numbers of an element.
@@ -99,6 +85,8 @@ impl DofMap {
 /// its first equation (`first`; its DOFs are consecutive) and its neighbours' places, sorted.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct EliminationGraph {
+    /// Place of each node ([`usize::MAX`] for a node without free DOFs).
+    pub place: Vec<usize>,
     pub width: Vec<usize>,
     pub first: Vec<usize>,
     ptr: Vec<usize>,
@@ -219,41 +207,22 @@ pub(crate) struct Pattern {
 
 impl Pattern {
     pub fn new(dofs: &DofMap, elements: &[Element]) -> Self {
-        let n = dofs.n_free;
-        let nn = dofs.first.len();
-        let nf = |i: u32| dofs.n_node_free[i as usize] as usize;
-        // free neighbours of each node in equation order, as CSR; `split[j]` = first one eliminated
-        // after j
-        let mut nb_ptr = vec![0usize; nn + 1];
-        let mut nb_idx = Vec::with_capacity(dofs.adj_idx.len());
-        let mut split = vec![0usize; nn];
-        for j in 0..nn {
-            let start = nb_idx.len();
-            if nf(j as u32) > 0 {
-                nb_idx.extend(dofs.adj_idx[dofs.adj_ptr[j]..dofs.adj_ptr[j + 1]].iter().filter(|&&i| nf(i) > 0));
-                nb_idx[start..].sort_unstable_by_key(|&i| dofs.first[i as usize]);
-            }
-            split[j] = start + nb_idx[start..].partition_point(|&i| dofs.first[i as usize] < dofs.first[j]);
-            nb_ptr[j + 1] = nb_idx.len();
-        }
-        let rows_of = |list: &[u32]| list.iter().map(|&i| nf(i)).sum::<usize>();
-        let nnz: usize = (0..nn)
-            .map(|j| {
-                let m = nf(j as u32);
-                m * (m + 1) / 2 + m * rows_of(&nb_idx[split[j]..nb_ptr[j + 1]])
+        let g = &dofs.graph;
+        let rows_of = |places: &[usize]| places.iter().map(|&q| g.width[q]).sum::<usize>();
+        let nnz: usize = (0..g.width.len())
+            .map(|p| {
+                let m = g.width[p];
+                m * (m + 1) / 2 + m * rows_of(g.later(p))
             })
             .sum();
-        let mut col_ptr = vec![0usize; n + 1];
+        let mut col_ptr = vec![0usize; dofs.n_free + 1];
         let mut row_idx = Vec::with_capacity(nnz);
-        for &j in &dofs.order {
-            let ju = j as usize;
-            let (f, m) = (dofs.first[ju] as usize, nf(j));
-            let later = &nb_idx[split[ju]..nb_ptr[ju + 1]];
+        for p in 0..g.width.len() {
+            let (f, m) = (g.first[p], g.width[p]);
             for k in 0..m {
                 row_idx.extend(f + k..f + m);
-                for &i in later {
-                    let fi = dofs.first[i as usize] as usize;
-                    row_idx.extend(fi..fi + nf(i));
+                for &q in g.later(p) {
+                    row_idx.extend(g.first[q]..g.first[q] + g.width[q]);
                 }
                 col_ptr[f + k + 1] = row_idx.len();
             }
@@ -261,22 +230,20 @@ impl Pattern {
         let element_slots = elements
             .iter()
             .map(|el| {
-                let [a, b] = el.nodes;
-                let (fa, fb) = (dofs.first[a as usize] as i64, dofs.first[b as usize] as i64);
-                // the node eliminated first (q) and the one after it (p)
-                let (q, p, fq, fp) = if fa < fb { (a, b, fa, fb) } else { (b, a, fb, fa) };
-                let cross = if nf(a) > 0 && nf(b) > 0 {
-                    let list = &nb_idx[split[q as usize]..nb_ptr[q as usize + 1]];
+                let [a, b] = el.nodes.map(|v| g.place[v as usize]);
+                let cross = if a != usize::MAX && b != usize::MAX {
+                    // the node eliminated first (q) and the one after it (p)
+                    let (q, p) = (a.min(b), a.max(b));
+                    let list = g.later(q);
                     let t = list.iter().position(|&x| x == p).expect("neighbour in the pattern");
-                    let off = rows_of(&list[..t]);
-                    fq + nf(q) as i64 + off as i64 - fp
+                    (g.first[q] + g.width[q] + rows_of(&list[..t])) as i64 - g.first[p] as i64
                 } else {
                     0
                 };
                 ElementSlots { dofs: dofs.element_dofs(el), cross }
             })
             .collect();
-        Pattern { n, col_ptr, row_idx, element_slots }
+        Pattern { n: dofs.n_free, col_ptr, row_idx, element_slots }
     }
 
     /// Number of stored (lower-triangle) entries.

@@ -52,10 +52,10 @@ impl Supernodes {
     /// [`Supernodes::analyse`] with the given relaxation thresholds (none: fundamental
     /// supernodes only).
     pub fn analyse_with(dofs: &DofMap, relax: &[(usize, f64)]) -> Self {
-        let graph = dofs.elimination_graph();
-        let parent = elimination_tree(&graph);
-        let structures = ColumnStructures::new(&graph, &parent);
-        let supernodes = amalgamate(&graph, &parent, &structures, relax);
+        let graph = &dofs.graph;
+        let parent = elimination_tree(graph);
+        let structures = ColumnStructures::new(graph, &parent);
+        let supernodes = amalgamate(graph, &parent, &structures, relax);
         // blow the node ranges up to DOFs
         let mut out = Supernodes {
             n: dofs.n_free,
@@ -70,7 +70,7 @@ impl Supernodes {
                 out.row_idx.extend(graph.first[q]..graph.first[q] + graph.width[q]);
             }
             out.row_ptr.push(out.row_idx.len());
-            let rows = structures.rows(&graph, s.last);
+            let rows = structures.rows(graph, s.last);
             out.val_ptr.push(out.val_ptr[out.val_ptr.len() - 1] + (s.columns + rows) * s.columns);
         }
         out.begin.push(dofs.n_free);
