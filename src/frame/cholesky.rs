@@ -160,9 +160,7 @@ fn assemble(symbolic: &Supernodes, a: LowerCsc<'_>) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, SymbolicCholeskyRaw, SymmetricOrdering};
-    use faer::sparse::linalg::cholesky::{CholeskySymbolicParams, SymbolicCholesky};
-    use faer::sparse::linalg::SupernodalThreshold;
+    use crate::frame::supernodes::faer_symbolic_of_lower;
     use faer::sparse::SymbolicSparseColMatRef;
     use faer::Side;
 
@@ -218,37 +216,6 @@ mod tests {
         (dense, col_ptr, row_idx, values)
     }
 
-    /// faer's symbolic factorisation of the lower pattern, given to it as its transpose (the upper
-    /// triangle, as `Factor::analyse` does).
-    fn symbolic_of(n: usize, col_ptr: &[usize], row_idx: &[usize]) -> SymbolicCholesky<usize> {
-        let mut columns = vec![Vec::new(); n];
-        for j in 0..n {
-            for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
-                columns[i].push(j);
-            }
-        }
-        let upper_ptr: Vec<usize> = std::iter::once(0)
-            .chain(columns.iter().scan(0, |t, c| {
-                *t += c.len();
-                Some(*t)
-            }))
-            .collect();
-        let upper_idx: Vec<usize> = columns.concat();
-        let sym = SymbolicSparseColMatRef::new_checked(n, n, &upper_ptr, None, &upper_idx);
-        let params = CholeskySymbolicParams {
-            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-            ..Default::default()
-        };
-        factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).unwrap()
-    }
-
-    fn supernodal(s: &SymbolicCholesky<usize>) -> Supernodes {
-        match s.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => Supernodes::from_faer(s),
-            SymbolicCholeskyRaw::Simplicial(_) => panic!("forced supernodal"),
-        }
-    }
-
     /// The dense lower-triangular L of a supernodal factor.
     fn dense_factor(s: &Supernodes, l: &[f64]) -> Vec<Vec<f64>> {
         let n = s.nrows();
@@ -275,8 +242,8 @@ mod tests {
         for (k, b) in [(6, 1), (7, 3), (8, 6)] {
             let (dense, col_ptr, row_idx, values) = grid_matrix(k, b);
             let n = dense.len();
-            let symbolic = symbolic_of(n, &col_ptr, &row_idx);
-            let s = &supernodal(&symbolic);
+            let symbolic = faer_symbolic_of_lower(n, &col_ptr, &row_idx, true);
+            let s = &Supernodes::from_faer(&symbolic);
             assert!(s.n_supernodes() > 4 && s.n_supernodes() < n, "several supernodes, some wide");
             let a = LowerCsc { col_ptr: &col_ptr, row_idx: &row_idx, values: &values };
             let l = factorize(s, a).unwrap();
@@ -320,8 +287,8 @@ mod tests {
     fn an_entry_outside_the_structure_panics() {
         let (dense, col_ptr, row_idx, values) = grid_matrix(5, 2);
         let n = dense.len();
-        let symbolic = symbolic_of(n, &col_ptr, &row_idx);
-        let s = &supernodal(&symbolic);
+        let symbolic = faer_symbolic_of_lower(n, &col_ptr, &row_idx, true);
+        let s = &Supernodes::from_faer(&symbolic);
         let (begin, end) = (s.supernode_begin(), s.supernode_end());
         let pattern = |k: usize| &s.row_idx()[s.col_ptr_for_row_idx()[k]..s.col_ptr_for_row_idx()[k + 1]];
         let (column, row) = (1..s.n_supernodes())
@@ -352,8 +319,8 @@ mod tests {
     fn a_bad_pivot_names_its_column() {
         let (dense, col_ptr, row_idx, values) = grid_matrix(5, 2);
         let n = dense.len();
-        let symbolic = symbolic_of(n, &col_ptr, &row_idx);
-        let s = &supernodal(&symbolic);
+        let symbolic = faer_symbolic_of_lower(n, &col_ptr, &row_idx, true);
+        let s = &Supernodes::from_faer(&symbolic);
         let diagonal = |j: usize| col_ptr[j];
         let mut zero = values.clone();
         zero[diagonal(17)] = 0.0;

@@ -117,10 +117,12 @@ impl Supernodes {
         self.val_ptr[self.val_ptr.len() - 1]
     }
 
-    /// The structure of one of faer's supernodal symbolic factorisations (tests build theirs on
-    /// general matrices with it).
+    /// The structure of one of faer's (supernodal) symbolic factorisations: tests build theirs on
+    /// general matrices with it.
     #[cfg(test)]
-    pub fn from_faer(s: &faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky<usize>) -> Self {
+    pub fn from_faer(symbolic: &faer::sparse::linalg::cholesky::SymbolicCholesky<usize>) -> Self {
+        use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+        let SymbolicCholeskyRaw::Supernodal(s) = symbolic.raw() else { panic!("a supernodal factorisation") };
         let ns = s.n_supernodes();
         Supernodes {
             n: s.nrows(),
@@ -130,6 +132,40 @@ impl Supernodes {
             val_ptr: s.col_ptr_for_val()[..=ns].to_vec(),
         }
     }
+}
+
+/// faer's supernodal symbolic factorisation of a lower-triangular pattern (handed to it as its
+/// upper transpose), identity ordering, with [`RELAX`] or without relaxation: the reference the
+/// tests of this module, [`super::cholesky`] and [`super::trisolve`] compare with.
+#[cfg(test)]
+pub(crate) fn faer_symbolic_of_lower(
+    n: usize,
+    col_ptr: &[usize],
+    row_idx: &[usize],
+    relaxed: bool,
+) -> faer::sparse::linalg::cholesky::SymbolicCholesky<usize> {
+    use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, CholeskySymbolicParams, SymmetricOrdering};
+    use faer::sparse::linalg::{SupernodalThreshold, SymbolicSupernodalParams};
+    let mut columns = vec![Vec::new(); n];
+    for j in 0..n {
+        for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+            columns[i].push(j);
+        }
+    }
+    let upper_ptr: Vec<usize> = std::iter::once(0)
+        .chain(columns.iter().scan(0, |t, c| {
+            *t += c.len();
+            Some(*t)
+        }))
+        .collect();
+    let upper_idx = columns.concat();
+    let sym = faer::sparse::SymbolicSparseColMatRef::new_checked(n, n, &upper_ptr, None, &upper_idx);
+    let params = CholeskySymbolicParams {
+        supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+        supernodal_params: SymbolicSupernodalParams { relax: relaxed.then_some(&RELAX[..]) },
+        ..Default::default()
+    };
+    factorize_symbolic_cholesky(sym, faer::Side::Upper, SymmetricOrdering::Identity, params).unwrap()
 }
 
 /// Parent of each place in the elimination tree ([`NONE`] for roots): Liu's algorithm, with path
@@ -259,39 +295,10 @@ mod tests {
     use super::*;
     use crate::frame::assemble::Pattern;
     use crate::frame::{build_frame_model, StructureOptions, SupportKind, SupportSpec};
-    use faer::sparse::linalg::cholesky::{
-        factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering,
-    };
-    use faer::sparse::linalg::{SupernodalThreshold, SymbolicSupernodalParams};
-    use faer::sparse::SymbolicSparseColMatRef;
-    use faer::Side;
 
-    /// faer's supernodal symbolic factorisation of the full lower pattern (given as its upper
-    /// transpose) with the given relaxation, as [`Supernodes`].
-    fn faer_supernodes(pattern: &Pattern, relax: Option<&[(usize, f64)]>) -> Supernodes {
-        let n = pattern.n;
-        let mut columns = vec![Vec::new(); n];
-        for j in 0..n {
-            for &i in &pattern.row_idx[pattern.col_ptr[j]..pattern.col_ptr[j + 1]] {
-                columns[i].push(j);
-            }
-        }
-        let col_ptr: Vec<usize> = std::iter::once(0)
-            .chain(columns.iter().scan(0, |t, c| {
-                *t += c.len();
-                Some(*t)
-            }))
-            .collect();
-        let row_idx = columns.concat();
-        let sym = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
-        let params = CholeskySymbolicParams {
-            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-            supernodal_params: SymbolicSupernodalParams { relax },
-            ..Default::default()
-        };
-        let symbolic = factorize_symbolic_cholesky(sym, Side::Upper, SymmetricOrdering::Identity, params).unwrap();
-        let SymbolicCholeskyRaw::Supernodal(s) = symbolic.raw() else { panic!("forced supernodal") };
-        Supernodes::from_faer(s)
+    /// faer's analysis of the full pattern, as [`Supernodes`].
+    fn faer_supernodes(pattern: &Pattern, relaxed: bool) -> Supernodes {
+        Supernodes::from_faer(&faer_symbolic_of_lower(pattern.n, &pattern.col_ptr, &pattern.row_idx, relaxed))
     }
 
     /// The node-level analysis gives exactly faer's DOF-level supernodes and row structures, without
@@ -320,9 +327,9 @@ mod tests {
             let dofs = DofMap::new(model.nodes.len(), &model.supports, &elements);
             let pattern = Pattern::new(&dofs, &elements);
             let fundamental = Supernodes::analyse_with(&dofs, &[]);
-            assert_eq!(fundamental, faer_supernodes(&pattern, None));
+            assert_eq!(fundamental, faer_supernodes(&pattern, false));
             let relaxed = Supernodes::analyse(&dofs);
-            assert_eq!(relaxed, faer_supernodes(&pattern, Some(&RELAX)));
+            assert_eq!(relaxed, faer_supernodes(&pattern, true));
             assert!(relaxed.n_supernodes() < fundamental.n_supernodes(), "relaxation merges");
             assert!(relaxed.len_val() > fundamental.len_val(), "with explicit zeros");
         }

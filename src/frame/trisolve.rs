@@ -286,7 +286,7 @@ mod tests {
     use faer::dyn_stack::{MemBuffer, MemStack};
     use faer::linalg::cholesky::llt::factor::LltRegularization;
     use faer::sparse::linalg::cholesky::{
-        factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
+        factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering,
     };
     use faer::sparse::linalg::SupernodalThreshold;
     use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
@@ -353,13 +353,6 @@ mod tests {
         (a, symbolic, l)
     }
 
-    fn supernodal(symbolic: &SymbolicCholesky<usize>) -> Supernodes {
-        match symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => Supernodes::from_faer(s),
-            SymbolicCholeskyRaw::Simplicial(_) => panic!("forced supernodal"),
-        }
-    }
-
     fn block(n: usize, k: usize, stride: usize) -> Vec<f64> {
         (0..k * stride).map(|i| if i % stride < n { ((i * 7919) % 1009) as f64 / 1009.0 - 0.5 } else { 9.0 }).collect()
     }
@@ -369,7 +362,7 @@ mod tests {
     #[test]
     fn solves_match_dense_triangular_solves() {
         let (a, symbolic, l) = factored(60);
-        let s = &supernodal(&symbolic);
+        let s = &Supernodes::from_faer(&symbolic);
         let factor = Factor { symbolic: s, values: &l };
         assert!(s.n_supernodes() > 5, "several supernodes: {}", s.n_supernodes());
         // both the four-column passes and the shorter last block run
@@ -404,7 +397,7 @@ mod tests {
     #[test]
     fn a_block_of_columns_equals_the_columns_one_by_one() {
         let (a, symbolic, l) = factored(45);
-        let s = &supernodal(&symbolic);
+        let s = &Supernodes::from_faer(&symbolic);
         let factor = Factor { symbolic: s, values: &l };
         let (n, k, stride) = (a.nrows(), 3, a.nrows() + 2);
         let mut x = block(n, k, stride);
@@ -424,7 +417,7 @@ mod tests {
     #[test]
     fn vector_and_portable_builds_agree_bit_for_bit() {
         let (a, symbolic, l) = factored(80);
-        let s = &supernodal(&symbolic);
+        let s = &Supernodes::from_faer(&symbolic);
         let factor = Factor { symbolic: s, values: &l };
         let n = a.nrows();
         let mut work = vec![0.0; work_len(s)];
@@ -442,6 +435,12 @@ mod tests {
     fn a_short_block_is_refused() {
         let (a, symbolic, l) = factored(10);
         let mut x = vec![0.0; a.nrows() - 1];
-        solve(Factor { symbolic: &supernodal(&symbolic), values: &l }, &mut x, 1, a.nrows(), Direction::Forward);
+        solve(
+            Factor { symbolic: &Supernodes::from_faer(&symbolic), values: &l },
+            &mut x,
+            1,
+            a.nrows(),
+            Direction::Forward,
+        );
     }
 }
