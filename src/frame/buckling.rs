@@ -13,17 +13,31 @@
 //! shift 0, in the symmetric form that needs no K inner products). Every step applies `W^-T`, an
 //! element-by-element Kg product and `W^-1`; the interior nodes of the subdivided members are
 //! eliminated onto the static analysis's factor (see `Subdivided`), so no second factorisation is
-//! made. The mode shapes are one multi-column `W^-T` solve of the Ritz vectors (themselves one
-//! matrix product of the Lanczos basis). Ritz pairs are accepted when the residual bound
-//! `beta_m |s_m| <= 1e-5 |mu|`: by the Kato-Temple inequality the Ritz value's error is at most the
-//! residual squared over the gap to the rest of the spectrum, so the factors are accurate to about
-//! 1e-10 |mu| / (relative gap); on the case study they agree with a 1e-7 acceptance to 2e-11, in 6
-//! fewer steps.
+//! made. Ritz pairs are accepted when the residual bound `beta_m |s_m| <= 1e-5 |mu|`: by the
+//! Kato-Temple inequality the Ritz value's error is at most the residual squared over the gap to
+//! the rest of the spectrum, so the factors are accurate to about 1e-10 |mu| / (relative gap); on
+//! the case study they agree with a 1e-7 acceptance to 2e-11, in 6 fewer steps.
+//!
+//! The two triangular solves of a step read the whole static factor and are memory-bound, so the
+//! Lanczos run uses the factor rounded to single precision (half the bytes; the arithmetic stays
+//! double). That changes the operator by about the rounding, 1e-7 of the factors. One
+//! Rayleigh-Ritz step with the exact operator on the Ritz vectors then gives the eigenpairs of the
+//! exact problem again (the Ritz values' error is second order in the vectors'): on the test grids
+//! the factors agree with an all-double run to 2e-13, and the refined pairs' true residuals are
+//! checked against the tolerance; a model whose pairs miss it (a rounding too coarse for a
+//! near-mechanism) is solved again in double precision. The mode shapes are one multi-column
+//! `W^-T` solve of the refined vectors.
+//!
+//! The member pass of a step (the Kg products along the subdivided members) runs four members
+//! side by side in vector lanes ([`super::lanes`]), with the same bits as one member at a time.
 
 use super::assemble::{DofMap, RESTRAINED};
-use super::element::{Element, GeometricCoefficients, KgTorsion, Mat12};
+use super::element::{
+    rotate_to_global, rotate_to_local, BeamGeometric, Element, GeometricCoefficients, KgTorsion, Mat12,
+};
+use super::lanes::{Real, F4};
 use super::model::FrameModel;
-use super::solve::{CaseResult, PreparedFrame};
+use super::solve::{CaseResult, HalfSolve, PreparedFrame, SingleFactor};
 use super::trisolve::dot;
 use crate::error::{Error, Result};
 use faer::linalg::matmul::matmul;
@@ -74,7 +88,8 @@ pub struct BucklingResult {
     pub torsion: KgTorsion,
     /// Free DOFs of the subdivided model.
     pub n_dofs: usize,
-    /// Lanczos steps taken (= sparse solves).
+    /// Lanczos steps taken (each two half solves with the static factor), those of the
+    /// single-precision run plus those of a double-precision run when one was needed.
     pub lanczos_steps: usize,
 }
 
@@ -158,6 +173,29 @@ struct Subdivided<'a> {
     /// (`g x g` row major, `g` the group's interior DOFs) and then `E = K_mm^-1 K_me` (`g x 2 l`
     /// row major: columns the group's `l` DOFs at end i, then at end j).
     chain_data: Vec<f64>,
+    /// The chains four by four, for the member pass.
+    blocks: Vec<ChainBlock>,
+    /// The members without a chain (pin-ended bars, or every member when `parts == 1`).
+    unchained: Vec<usize>,
+    /// Per block, its chains' `chain_data` side by side ([`Subdivided::chain_len`] values).
+    block_data: Vec<F4>,
+}
+
+/// Chains side by side in a [`ChainBlock`]: the width of [`F4`].
+const LANES: usize = 4;
+
+/// Four consecutive chains side by side: lane `l` of block `b` is chain `4 b + l`. The last
+/// block's lanes past the chain count are empty (restrained ends, zero data), so they compute
+/// zeros and are not scattered.
+struct ChainBlock {
+    /// The sub-elements' local axes (rows x, y, z), lane by lane.
+    axes: [[F4; 3]; 3],
+    /// The sub-elements' Kg scalars, lane by lane.
+    kg: BeamGeometric<F4>,
+    /// Each lane's end equations (as [`MemberChain::ends`]).
+    ends: [[u32; 12]; LANES],
+    /// Chains in the block (1 to [`LANES`]).
+    lanes: usize,
 }
 
 /// The DOF groups (local DOF indices at a node) that the local stiffness of a beam element keeps
@@ -180,7 +218,9 @@ impl<'a> Subdivided<'a> {
     fn new(frame: &'a PreparedFrame, axial: &[f64], parts: usize, torsion: KgTorsion) -> Result<Self> {
         let n_end = frame.dofs.n_free;
         let mut members = Vec::with_capacity(frame.elements.len());
-        let mut chain_data = Vec::new();
+        let chain_len: usize = GROUPS.iter().map(|d| group_len(d.len(), parts)).sum();
+        let mut chain_data = Vec::with_capacity(if parts > 1 { frame.elements.len() * chain_len } else { 0 });
+        let mut work = GroupWork::new();
         let mut n_chains = 0;
         for (e, &n_axial) in frame.elements.iter().zip(axial) {
             let ends = frame.dofs.element_dofs(e);
@@ -196,7 +236,7 @@ impl<'a> Subdivided<'a> {
             let sub = Element { length: e.length / parts as f64, ..*e };
             let k = sub.local_stiffness();
             for dofs in GROUPS {
-                if !group_data(&k, dofs, parts, &mut chain_data) {
+                if !group_data(&k, dofs, parts, &mut chain_data, &mut work) {
                     return Err(Error::SingularFrame {
                         node: e.nodes[0] as usize,
                         dof: 0,
@@ -209,7 +249,69 @@ impl<'a> Subdivided<'a> {
             n_chains += 1;
         }
         let dead_groups = if torsion == KgTorsion::Omit { 2 } else { 1 };
-        Ok(Subdivided { frame, parts, n_end, members, n_chains, dead_groups, chain_data })
+        let mut sub = Subdivided {
+            frame,
+            parts,
+            n_end,
+            members,
+            n_chains,
+            dead_groups,
+            chain_data,
+            blocks: vec![],
+            unchained: vec![],
+            block_data: vec![],
+        };
+        sub.build_blocks();
+        Ok(sub)
+    }
+
+    /// [`Subdivided::blocks`], [`Subdivided::block_data`] and [`Subdivided::unchained`] from the
+    /// members.
+    fn build_blocks(&mut self) {
+        let len = self.chain_len();
+        let chains: Vec<&MemberChain> = self.members.iter().filter(|m| m.chain.is_some()).collect();
+        let mut blocks = Vec::with_capacity(chains.len().div_ceil(LANES));
+        // chains are numbered in member order, so lane l of block b is chain LANES b + l
+        let mut data = vec![F4::default(); chains.len().div_ceil(LANES) * len];
+        for (c, values) in self.chain_data.chunks_exact(len.max(1)).enumerate() {
+            let block = &mut data[c / LANES * len..(c / LANES + 1) * len];
+            block.iter_mut().zip(values).for_each(|(d, &v)| d.0[c % LANES] = v);
+        }
+        for group in chains.chunks(LANES) {
+            let axes: [[[f64; 3]; 3]; LANES] =
+                std::array::from_fn(|l| group.get(l).map_or([[0.0; 3]; 3], |m| m.sub.axes));
+            let zero = BeamGeometric { shear: 0.0, coupling: 0.0, rotation_near: 0.0, rotation_far: 0.0, torsion: 0.0 };
+            let kg: [BeamGeometric<f64>; LANES] =
+                std::array::from_fn(|l| group.get(l).map_or(zero, |m| m.kg.beam().expect("a chain is a beam")));
+            let lane = |f: fn(&BeamGeometric<f64>) -> f64| F4(std::array::from_fn(|l| f(&kg[l])));
+            blocks.push(ChainBlock {
+                axes: std::array::from_fn(|r| std::array::from_fn(|c| F4(std::array::from_fn(|l| axes[l][r][c])))),
+                kg: BeamGeometric {
+                    shear: lane(|k| k.shear),
+                    coupling: lane(|k| k.coupling),
+                    rotation_near: lane(|k| k.rotation_near),
+                    rotation_far: lane(|k| k.rotation_far),
+                    torsion: lane(|k| k.torsion),
+                },
+                ends: std::array::from_fn(|l| group.get(l).map_or([RESTRAINED; 12], |m| m.ends)),
+                lanes: group.len(),
+            });
+        }
+        self.blocks = blocks;
+        self.block_data = data;
+        self.unchained = (0..self.members.len()).filter(|&i| self.members[i].chain.is_none()).collect();
+    }
+
+    /// A block's data (see [`Subdivided::block_data`]).
+    fn block(&self, b: usize) -> &[F4] {
+        let len = self.chain_len();
+        &self.block_data[b * len..(b + 1) * len]
+    }
+
+    /// Index in the compact layout of live interior row `r` of chain `c`: the rows of a block's
+    /// chains are interleaved, row by row, so that a block's row is one [`F4`].
+    fn live_row(&self, c: usize, r: usize) -> usize {
+        self.n_end + LANES * self.live_len() * (c / LANES) + LANES * r + c % LANES
     }
 
     /// Rows of the full layout: the end DOFs, then every chain's interior DOFs.
@@ -217,10 +319,10 @@ impl<'a> Subdivided<'a> {
         self.n_end + self.n_chains * self.interior_len()
     }
 
-    /// Rows of the compact layout (the Lanczos vectors): the end DOFs, then every chain's live
-    /// interior rows.
+    /// Rows of the compact layout (the Lanczos vectors): the end DOFs, then every block's live
+    /// interior rows ([`Subdivided::live_row`]; an empty lane's rows stay zero).
     fn n_live(&self) -> usize {
-        self.n_end + self.n_chains * self.live_len()
+        self.n_end + self.blocks.len() * LANES * self.live_len()
     }
 
     /// A chain's interior rows left out of the compact layout (the dead groups come first).
@@ -235,12 +337,12 @@ impl<'a> Subdivided<'a> {
 
     /// `k` columns of the full layout (stride [`Subdivided::n`]) in the compact one.
     fn compact(&self, full: &[f64], k: usize) -> Vec<f64> {
-        let (n, ne, m, dead) = (self.n(), self.n_end, self.interior_len(), self.dead_len());
-        let mut out = Vec::with_capacity(k * self.n_live());
-        for column in full.chunks_exact(n.max(1)).take(k) {
-            out.extend_from_slice(&column[..ne]);
-            for chain in column[ne..].chunks_exact(m.max(1)) {
-                out.extend_from_slice(&chain[dead..]);
+        let (n, n_live, ne, dead) = (self.n(), self.n_live(), self.n_end, self.dead_len());
+        let mut out = vec![0.0; k * n_live];
+        for (column, packed) in full.chunks_exact(n.max(1)).zip(out.chunks_exact_mut(n_live.max(1))).take(k) {
+            packed[..ne].copy_from_slice(&column[..ne]);
+            for (c, chain) in column[ne..].chunks_exact(self.interior_len().max(1)).enumerate() {
+                chain[dead..].iter().enumerate().for_each(|(r, &v)| packed[self.live_row(c, r)] = v);
             }
         }
         out
@@ -248,13 +350,12 @@ impl<'a> Subdivided<'a> {
 
     /// `k` columns of the compact layout in the full one, the dead rows zero.
     fn expand(&self, compact: &[f64], k: usize) -> Vec<f64> {
-        let (n, ne, live, dead) = (self.n_live(), self.n_end, self.live_len(), self.dead_len());
-        let mut out = Vec::with_capacity(k * self.n());
-        for column in compact.chunks_exact(n.max(1)).take(k) {
-            out.extend_from_slice(&column[..ne]);
-            for chain in column[ne..].chunks_exact(live.max(1)) {
-                out.extend(std::iter::repeat(0.0).take(dead));
-                out.extend_from_slice(chain);
+        let (n, n_live, ne, dead) = (self.n(), self.n_live(), self.n_end, self.dead_len());
+        let mut out = vec![0.0; k * n];
+        for (packed, column) in compact.chunks_exact(n_live.max(1)).zip(out.chunks_exact_mut(n.max(1))).take(k) {
+            column[..ne].copy_from_slice(&packed[..ne]);
+            for (c, chain) in column[ne..].chunks_exact_mut(self.interior_len().max(1)).enumerate() {
+                chain[dead..].iter_mut().enumerate().for_each(|(r, v)| *v = packed[self.live_row(c, r)]);
             }
         }
         out
@@ -303,7 +404,7 @@ impl<'a> Subdivided<'a> {
                 }
                 // f = -K_em K_mm^-1 z_m = -E^T z_m in local axes
                 let mut f = [0.0; 12];
-                interior_forces::<S>(self.chain(c), &forces, y, &mut f, 0);
+                interior_forces::<S, f64>(self.chain(c), &forces, y, &mut f, 0);
                 let f = mem.sub.to_global(&f);
                 for (q, &eq) in mem.ends.iter().enumerate() {
                     if eq != RESTRAINED {
@@ -337,7 +438,7 @@ impl<'a> Subdivided<'a> {
                 let Some(c) = mem.chain else { continue };
                 let u = mem.sub.to_local(&gather(xe, &mem.ends));
                 let y = &mut xm[c * m..(c + 1) * m];
-                interior_displacements::<S>(self.chain(c), &u, y, &mut disp, 0);
+                interior_displacements::<S, f64>(self.chain(c), &u, y, &mut disp, 0);
                 for (t, yt) in y.chunks_exact_mut(6).enumerate() {
                     yt.copy_from_slice(&node_to_global(&mem.sub.axes, &disp[6 * t + 6..6 * t + 12]));
                 }
@@ -345,55 +446,222 @@ impl<'a> Subdivided<'a> {
         }
     }
 
+    /// The wanted eigenpairs of the operator from the compact `start`: Lanczos with the operator
+    /// built on `approximate` (the factor rounded to single precision), then one Rayleigh-Ritz
+    /// step with the exact operator ([`Subdivided::rayleigh_ritz`]); Lanczos again with the exact
+    /// operator only when a refined pair misses [`REFINED_TOLERANCE`].
+    ///
+    /// # Errors
+    /// [`Error::BucklingNotConverged`] when the exact run's Ritz vectors are linearly dependent.
+    fn eigenpairs(&self, approximate: &impl HalfSolve, start: Vec<f64>, wanted: usize) -> Result<Eigenpairs> {
+        let mut ends = vec![0.0; self.n_end];
+        let ritz = lanczos(start.clone(), |x: &[f64], y: &mut [f64]| self.apply(approximate, x, y, &mut ends), wanted);
+        if let Some(refined) = self.rayleigh_ritz(&ritz).filter(|r| r.residual <= REFINED_TOLERANCE) {
+            return Ok(Eigenpairs { refined, steps: ritz.steps, any_positive: ritz.any_positive });
+        }
+        let exact = lanczos(start, |x: &[f64], y: &mut [f64]| self.apply(&self.frame.factor, x, y, &mut ends), wanted);
+        let steps = ritz.steps + exact.steps;
+        let refined = self.rayleigh_ritz(&exact).ok_or(Error::BucklingNotConverged { requested: wanted, steps })?;
+        Ok(Eigenpairs { refined, steps, any_positive: exact.any_positive })
+    }
+
+    /// One Rayleigh-Ritz step with the exact operator `A = W^-1 G W^-T` on the span of `ritz`'s
+    /// vectors `Y` (compact layout): the eigenpairs `(theta, s)` of `Y^T A Y s = theta Y^T Y s`,
+    /// the positive `theta` descending, with their mode shapes `W^-T Y s` (full layout) and the
+    /// largest relative residual `|A v - theta v| / theta` of `v = Y s` (`|v| = 1`). `Y` need not
+    /// be orthonormal: the Ritz vectors of a Lanczos run with the rounded factor are accurate to
+    /// about its rounding, and this step makes the pairs those of `A` again (the Ritz values'
+    /// error is second order in the vectors'). `None` when `Y^T Y` is singular.
+    fn rayleigh_ritz(&self, ritz: &Lanczos) -> Option<Refined> {
+        let (k, n, n_live, ne) = (ritz.mu.len(), self.n(), self.n_live(), self.n_end);
+        if k == 0 {
+            return Some(Refined { mu: vec![], shapes: vec![], residual: 0.0 });
+        }
+        let y = &ritz.vectors;
+        let mut phi = self.expand(y, k);
+        self.w_inv_t(&mut phi, k);
+        let mut z = vec![0.0; n_live * k];
+        for j in 0..k {
+            let (yj, ends) = (&y[j * n_live..(j + 1) * n_live], &phi[j * n..j * n + ne]);
+            self.member_pass(yj, &mut z[j * n_live..(j + 1) * n_live], ends);
+        }
+        if n_live > 0 {
+            self.frame.factor.half_solve_block(&mut z, ne, k, n_live);
+        }
+        let (ym, zm) = (MatRef::from_column_major_slice(y, n_live, k), MatRef::from_column_major_slice(&z, n_live, k));
+        let product = |a: MatRef<'_, f64>, b: MatRef<'_, f64>| {
+            let mut out = DMatrix::<f64>::zeros(a.ncols(), b.ncols());
+            let target = MatMut::from_column_major_slice_mut(out.as_mut_slice(), a.ncols(), b.ncols());
+            matmul(target, Accum::Replace, a.transpose(), b, 1.0, Par::Seq);
+            out
+        };
+        let (h, gram) = (product(ym, zm), product(ym, ym));
+        let l_inv = gram.cholesky()?.l().try_inverse()?;
+        let projected = &l_inv * (&h + h.transpose()) * 0.5 * l_inv.transpose();
+        let eig = SymmetricEigen::new((&projected + projected.transpose()) * 0.5);
+        let all = l_inv.transpose() * &eig.eigenvectors;
+        let mut order: Vec<usize> = (0..k).filter(|&i| eig.eigenvalues[i] > 0.0).collect();
+        order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]).then(a.cmp(&b)));
+        let kept = order.len();
+        let s = DMatrix::from_fn(k, kept, |j, i| all[(j, order[i])]);
+        let s = MatRef::from_column_major_slice(s.as_slice(), k, kept);
+        let combine = |basis: MatRef<'_, f64>| {
+            let mut out = vec![0.0; basis.nrows() * kept];
+            let target = MatMut::from_column_major_slice_mut(&mut out, basis.nrows(), kept);
+            matmul(target, Accum::Replace, basis, s, 1.0, Par::Seq);
+            out
+        };
+        let (v, av) = (combine(ym), combine(zm));
+        let mu: Vec<f64> = order.iter().map(|&i| eig.eigenvalues[i]).collect();
+        let residual = (0..kept).fold(0.0f64, |worst, i| {
+            let (vi, avi) = (&v[i * n_live..(i + 1) * n_live], &av[i * n_live..(i + 1) * n_live]);
+            let r2 = vi.iter().zip(avi).fold(0.0, |acc, (b, a)| acc + (a - mu[i] * b) * (a - mu[i] * b));
+            // (a NaN stays, so that it fails the acceptance)
+            if worst.is_nan() {
+                worst
+            } else {
+                let r = r2.sqrt() / mu[i];
+                if r.is_nan() {
+                    r
+                } else {
+                    worst.max(r)
+                }
+            }
+        });
+        let refined = Refined { shapes: combine(MatRef::from_column_major_slice(&phi, n, k)), mu, residual };
+        Some(refined)
+    }
+
     /// The Lanczos operator `y = W^-1 G W^-T x` with `G = -Kg`, in one pass over the members
     /// between the two static half solves: per member, in its local axes, the interior rows of
     /// `W^-T x`, the element-by-element `G` product along its chain and the interior rows of
     /// `W^-1` (each member's interior rows of `G W^-T x` come from its own sub-elements only).
     /// `ve` is a work vector of the end DOFs' length, allocated once per analysis.
-    fn apply(&self, x: &[f64], y: &mut [f64], ve: &mut [f64]) {
+    fn apply(&self, factor: &impl HalfSolve, x: &[f64], y: &mut [f64], ve: &mut [f64]) {
         let (n, ne) = (self.n_live(), self.n_end);
         ve.copy_from_slice(&x[..ne]);
-        self.frame.factor.half_solve_transpose_block(ve, ne, 1, ne);
+        factor.half_solve_transpose_block(ve, ne, 1, ne);
         y[..ne].iter_mut().for_each(|v| *v = 0.0);
-        with_subdivisions!(self.parts, S => self.member_pass::<S>(x, y, ve));
-        self.frame.factor.half_solve_block(y, ne, 1, n);
+        self.member_pass(x, y, ve);
+        factor.half_solve_block(y, ne, 1, n);
+    }
+
+    /// The member pass of [`Subdivided::apply`]: the AVX2 build of its loops where the CPU has it
+    /// (the same bits as the portable one: the kernels' operations and their order are fixed).
+    fn member_pass(&self, x: &[f64], y: &mut [f64], ve: &[f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above), the only requirement.
+            unsafe { self.member_pass_avx2(x, y, ve) };
+            return;
+        }
+        self.member_pass_portable(x, y, ve);
+    }
+
+    /// [`Subdivided::member_pass`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn member_pass_avx2(&self, x: &[f64], y: &mut [f64], ve: &[f64]) {
+        self.member_pass_portable(x, y, ve);
+    }
+
+    /// [`Subdivided::member_pass`] in portable code.
+    #[inline(always)]
+    fn member_pass_portable(&self, x: &[f64], y: &mut [f64], ve: &[f64]) {
+        with_subdivisions!(self.parts, S => self.member_pass_for::<S>(x, y, ve));
     }
 
     /// The member pass of [`Subdivided::apply`] for `S = parts` (known at compile time, so the
     /// group loops unroll): `ve` are the end rows of `W^-T x`; `x` and `y` in the compact layout.
-    fn member_pass<const S: usize>(&self, x: &[f64], y: &mut [f64], ve: &[f64]) {
-        let (ne, dead) = (self.n_end, self.dead_groups);
-        let m = (6 - dead) * (S - 1);
+    /// The chains go four at a time ([`ChainBlock`]), then the members without a chain.
+    #[inline(always)]
+    fn member_pass_for<const S: usize>(&self, x: &[f64], y: &mut [f64], ve: &[f64]) {
+        let (ne, dead, m) = (self.n_end, self.dead_groups, self.live_len());
         let (ye, ym) = y.split_at_mut(ne);
-        let mut disp = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
-        let mut forces = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
-        for mem in &self.members {
-            let nn = if mem.chain.is_some() { S + 1 } else { 2 };
-            let u = mem.sub.to_local(&gather(ve, &mem.ends));
-            disp[..6].copy_from_slice(&u[..6]);
-            disp[6 * nn - 6..6 * nn].copy_from_slice(&u[6..]);
-            let chain = mem.chain.map(|c| (self.chain(c), ne + c * m));
-            if let Some((data, first)) = chain {
-                interior_displacements::<S>(data, &u, &x[first..first + m], &mut disp, dead);
-            }
-            forces[..6 * nn].iter_mut().for_each(|f| *f = 0.0);
-            for t in 0..nn - 1 {
-                let d: &[f64; 12] = disp[6 * t..6 * t + 12].try_into().expect("12 entries");
-                let f = mem.kg.local_product(d);
-                forces[6 * t..6 * t + 12].iter_mut().zip(&f).for_each(|(a, b)| *a -= b);
-            }
-            let mut f = [0.0; 12];
-            f[..6].copy_from_slice(&forces[..6]);
-            f[6..].copy_from_slice(&forces[6 * nn - 6..6 * nn]);
-            if let Some((data, first)) = chain {
-                interior_forces::<S>(data, &forces, &mut ym[first - ne..first - ne + m], &mut f, dead);
-            }
-            let f = mem.sub.to_global(&f);
-            for (q, &eq) in mem.ends.iter().enumerate() {
-                if eq != RESTRAINED {
-                    ye[eq as usize] += f[q];
+        let mut rows = [F4::default(); MAX_LIVE];
+        let mut out = [F4::default(); MAX_LIVE];
+        let mut work = ChainWork::new();
+        // (no blocks when m = 0: one sub-element per member)
+        for (b, (block, xb)) in self.blocks.iter().zip(x[ne..].chunks_exact((LANES * m).max(1))).enumerate() {
+            let mut ug = [F4::default(); 12];
+            for (l, ends) in block.ends.iter().enumerate() {
+                for (g, &eq) in ug.iter_mut().zip(ends) {
+                    g.0[l] = value_at(ve, eq);
                 }
             }
+            let u = rotate_to_local(&block.axes, &ug);
+            for (r, v) in rows[..m].iter_mut().enumerate() {
+                *v = F4(xb[LANES * r..LANES * r + LANES].try_into().expect("a row of the block"));
+            }
+            let f = chain_product::<S, F4>(&block.kg, self.block(b), &u, &rows[..m], &mut out[..m], dead, &mut work);
+            for (r, v) in out[..m].iter().enumerate() {
+                ym[LANES * (m * b + r)..LANES * (m * b + r + 1)].copy_from_slice(&v.0);
+            }
+            let f = rotate_to_global(&block.axes, &f);
+            for (l, ends) in block.ends.iter().enumerate().take(block.lanes) {
+                for (q, &eq) in ends.iter().enumerate() {
+                    if eq != RESTRAINED {
+                        ye[eq as usize] += f[q].0[l];
+                    }
+                }
+            }
+        }
+        for mem in self.unchained.iter().map(|&i| &self.members[i]) {
+            let f = mem.sub.to_global(&mem.kg.local_product(&mem.sub.to_local(&gather(ve, &mem.ends))));
+            for (q, &eq) in mem.ends.iter().enumerate() {
+                if eq != RESTRAINED {
+                    ye[eq as usize] -= f[q];
+                }
+            }
+        }
+    }
+}
+
+/// Most live interior rows of a chain.
+const MAX_LIVE: usize = 6 * (MAX_SUBDIVISIONS - 1);
+
+/// One chain's part of the member pass: from the local end displacements `u` and the chain's
+/// interior rows `xm` of `x`, its interior rows `ym` of `W^-1 G W^-T x` and the local end forces
+/// (returned) of `G` along its `S` sub-elements.
+#[inline(always)]
+fn chain_product<const S: usize, T: Real>(
+    kg: &BeamGeometric<T>,
+    data: &[T],
+    u: &[T; 12],
+    xm: &[T],
+    ym: &mut [T],
+    dead: usize,
+    work: &mut ChainWork<T>,
+) -> [T; 12] {
+    let ChainWork { disp, forces } = work;
+    disp[..6].copy_from_slice(&u[..6]);
+    disp[6 * S..6 * S + 6].copy_from_slice(&u[6..]);
+    interior_displacements::<S, T>(data, u, xm, disp, dead);
+    forces[..6 * S + 6].iter_mut().for_each(|f| *f = T::splat(0.0));
+    for t in 0..S {
+        let d: &[T; 12] = disp[6 * t..6 * t + 12].try_into().expect("12 entries");
+        let f = kg.product(d);
+        forces[6 * t..6 * t + 12].iter_mut().zip(f).for_each(|(a, b)| *a -= b);
+    }
+    let mut f = [T::splat(0.0); 12];
+    f[..6].copy_from_slice(&forces[..6]);
+    f[6..].copy_from_slice(&forces[6 * S..6 * S + 6]);
+    interior_forces::<S, T>(data, forces, ym, &mut f, dead);
+    f
+}
+
+/// Scratch of [`chain_product`], 6 values per node of a chain: its displacements and forces
+/// (local axes). Every value it reads it has written for the same chain.
+struct ChainWork<T> {
+    disp: [T; 6 * (MAX_SUBDIVISIONS + 1)],
+    forces: [T; 6 * (MAX_SUBDIVISIONS + 1)],
+}
+
+impl<T: Real> ChainWork<T> {
+    fn new() -> Self {
+        ChainWork {
+            disp: [T::splat(0.0); 6 * (MAX_SUBDIVISIONS + 1)],
+            forces: [T::splat(0.0); 6 * (MAX_SUBDIVISIONS + 1)],
         }
     }
 }
@@ -403,11 +671,12 @@ impl<'a> Subdivided<'a> {
 /// interior nodes are written). `u` are the local end displacements, `xm` the chain's interior
 /// rows of `x` (group coordinates) from group `from_group` of [`GROUPS`] on: the groups before it
 /// (axial, twist) get zero displacements.
-fn interior_displacements<const S: usize>(
-    data: &[f64],
-    u: &[f64; 12],
-    xm: &[f64],
-    disp: &mut [f64],
+#[inline(always)]
+fn interior_displacements<const S: usize, T: Real>(
+    data: &[T],
+    u: &[T; 12],
+    xm: &[T],
+    disp: &mut [T],
     from_group: usize,
 ) {
     let (d1, d2) = (group_len(1, S), group_len(2, S));
@@ -417,33 +686,33 @@ fn interior_displacements<const S: usize>(
     for (g, dof) in [(0, 0), (1, 3)] {
         if g >= from_group {
             let part = &data[g * d1..(g + 1) * d1];
-            group_displacements::<S, 1>(part, [dof], u, &xm[g * x1 - o..(g + 1) * x1 - o], disp);
+            group_displacements::<S, 1, T>(part, [dof], u, &xm[g * x1 - o..(g + 1) * x1 - o], disp);
         } else {
-            (1..S).for_each(|t| disp[6 * t + dof] = 0.0);
+            (1..S).for_each(|t| disp[6 * t + dof] = T::splat(0.0));
         }
     }
-    group_displacements::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], u, &xm[2 * x1 - o..2 * x1 + x2 - o], disp);
-    group_displacements::<S, 2>(&data[2 * d1 + d2..], [2, 4], u, &xm[2 * x1 + x2 - o..], disp);
+    group_displacements::<S, 2, T>(&data[2 * d1..2 * d1 + d2], [1, 5], u, &xm[2 * x1 - o..2 * x1 + x2 - o], disp);
+    group_displacements::<S, 2, T>(&data[2 * d1 + d2..], [2, 4], u, &xm[2 * x1 + x2 - o..], disp);
 }
 
 /// One group's part of [`interior_displacements`]: `L` DOFs per node, `dofs` their indices.
 #[inline(always)]
-fn group_displacements<const S: usize, const L: usize>(
-    data: &[f64],
+fn group_displacements<const S: usize, const L: usize, T: Real>(
+    data: &[T],
     dofs: [usize; L],
-    u: &[f64; 12],
-    xg: &[f64],
-    disp: &mut [f64],
+    u: &[T; 12],
+    xg: &[T],
+    disp: &mut [T],
 ) {
     let g = L * (S - 1);
     let (linv, e) = data.split_at(g * g);
-    let mut ue = [0.0; 4];
+    let mut ue = [T::splat(0.0); 4];
     for (k, &d) in dofs.iter().enumerate() {
         ue[k] = u[d];
         ue[L + k] = u[6 + d];
     }
     for r in 0..g {
-        let mut v = 0.0;
+        let mut v = T::splat(0.0);
         for c in r..g {
             v += linv[c * g + r] * xg[c];
         }
@@ -458,40 +727,41 @@ fn group_displacements<const S: usize, const L: usize>(
 /// [`interior_displacements`]): `out = L^-1 g_m` and the local end forces `f -= E^T g_m`, per group,
 /// from group `from_group` on (`out` holds those groups' rows; the groups before it must have
 /// zero forces, so they add nothing).
-fn interior_forces<const S: usize>(
-    data: &[f64],
-    forces: &[f64],
-    out: &mut [f64],
-    f: &mut [f64; 12],
+#[inline(always)]
+fn interior_forces<const S: usize, T: Real>(
+    data: &[T],
+    forces: &[T],
+    out: &mut [T],
+    f: &mut [T; 12],
     from_group: usize,
 ) {
     let (d1, d2) = (group_len(1, S), group_len(2, S));
     let (x1, x2) = (S - 1, 2 * (S - 1));
     let o = from_group * x1;
     for (g, dof) in [(0, 0), (1, 3)].into_iter().skip(from_group) {
-        group_forces::<S, 1>(&data[g * d1..(g + 1) * d1], [dof], forces, &mut out[g * x1 - o..(g + 1) * x1 - o], f);
+        group_forces::<S, 1, T>(&data[g * d1..(g + 1) * d1], [dof], forces, &mut out[g * x1 - o..(g + 1) * x1 - o], f);
     }
-    group_forces::<S, 2>(&data[2 * d1..2 * d1 + d2], [1, 5], forces, &mut out[2 * x1 - o..2 * x1 + x2 - o], f);
-    group_forces::<S, 2>(&data[2 * d1 + d2..], [2, 4], forces, &mut out[2 * x1 + x2 - o..], f);
+    group_forces::<S, 2, T>(&data[2 * d1..2 * d1 + d2], [1, 5], forces, &mut out[2 * x1 - o..2 * x1 + x2 - o], f);
+    group_forces::<S, 2, T>(&data[2 * d1 + d2..], [2, 4], forces, &mut out[2 * x1 + x2 - o..], f);
 }
 
 /// One group's part of [`interior_forces`].
 #[inline(always)]
-fn group_forces<const S: usize, const L: usize>(
-    data: &[f64],
+fn group_forces<const S: usize, const L: usize, T: Real>(
+    data: &[T],
     dofs: [usize; L],
-    forces: &[f64],
-    out: &mut [f64],
-    f: &mut [f64; 12],
+    forces: &[T],
+    out: &mut [T],
+    f: &mut [T; 12],
 ) {
     let g = L * (S - 1);
     let (linv, e) = data.split_at(g * g);
-    let mut gm = [0.0; 2 * (MAX_SUBDIVISIONS - 1)];
+    let mut gm = [T::splat(0.0); 2 * (MAX_SUBDIVISIONS - 1)];
     for (r, v) in gm[..g].iter_mut().enumerate() {
         *v = forces[6 * (r / L + 1) + dofs[r % L]];
     }
     lower_mat_vec(linv, g, &gm[..g], out);
-    let mut fe = [0.0; 4];
+    let mut fe = [T::splat(0.0); 4];
     for (r, &gr) in gm[..g].iter().enumerate() {
         for (k, v) in fe[..2 * L].iter_mut().enumerate() {
             *v += e[r * 2 * L + k] * gr;
@@ -511,20 +781,28 @@ fn group_len(l: usize, parts: usize) -> usize {
 
 /// `y = L x` for a row-major lower-triangular `g x g` matrix.
 #[inline(always)]
-fn lower_mat_vec(lower: &[f64], g: usize, x: &[f64], y: &mut [f64]) {
+fn lower_mat_vec<T: Real>(lower: &[T], g: usize, x: &[T], y: &mut [T]) {
     for (r, yr) in y.iter_mut().enumerate().take(g) {
-        *yr = (0..=r).map(|c| lower[r * g + c] * x[c]).sum();
+        let mut sum = T::splat(0.0);
+        for c in 0..=r {
+            sum += lower[r * g + c] * x[c];
+        }
+        *yr = sum;
     }
 }
 
 /// Appends one DOF group's `L^-1` and `E = K_mm^-1 K_me` (see [`Subdivided::chain_data`]) for a
 /// chain of `parts` sub-elements with local stiffness `k`; false when the group's interior
 /// stiffness is not positive definite.
-fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>) -> bool {
+fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>, work: &mut GroupWork) -> bool {
     let l = dofs.len();
     let g = l * (parts - 1);
+    let GroupWork { a, lower, linv, kme, e } = work;
+    let (a, lower, linv, kme, e) =
+        (&mut a[..g * g], &mut lower[..g * g], &mut linv[..g * g], &mut kme[..4 * g], &mut e[..4 * g]);
+    a.fill(0.0);
+    kme.fill(0.0);
     // interior block: node t is the second node of sub-element t and the first of t + 1
-    let mut a = [0.0; GROUP_MAX * GROUP_MAX];
     for t in 0..parts - 1 {
         for (i, &di) in dofs.iter().enumerate() {
             for (j, &dj) in dofs.iter().enumerate() {
@@ -537,19 +815,16 @@ fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>) -> bo
         }
     }
     // K_me: the first interior node couples to end i, the last to end j
-    let mut kme = [0.0; GROUP_MAX * 4];
     for (i, &di) in dofs.iter().enumerate() {
         for (j, &dj) in dofs.iter().enumerate() {
             kme[i * 2 * l + j] += k[6 + di][dj];
             kme[(g - l + i) * 2 * l + l + j] += k[di][6 + dj];
         }
     }
-    let mut linv = [0.0; GROUP_MAX * GROUP_MAX];
-    if !cholesky_inverse(&a[..g * g], g, &mut linv[..g * g]) {
+    if !cholesky_inverse(a, g, lower, linv) {
         return false;
     }
     // E = L^-T L^-1 K_me
-    let mut e = [0.0; GROUP_MAX * 4];
     for col in 0..2 * l {
         let mut w = [0.0; GROUP_MAX];
         for (r, wr) in w[..g].iter_mut().enumerate() {
@@ -562,7 +837,7 @@ fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>) -> bo
     if !e[..g * 2 * l].iter().all(|v| v.is_finite()) {
         return false;
     }
-    out.extend_from_slice(&linv[..g * g]);
+    out.extend_from_slice(linv);
     out.extend_from_slice(&e[..g * 2 * l]);
     true
 }
@@ -570,10 +845,33 @@ fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>) -> bo
 /// Most interior DOFs of one group of a chain (bending: 2 per interior node).
 const GROUP_MAX: usize = 2 * (MAX_SUBDIVISIONS - 1);
 
+/// Work arrays of [`group_data`] (each group uses the leading `g x g` or `g x 4`), made once per
+/// analysis: clearing fixed-size arrays for the largest group at every member cost more than
+/// the arithmetic.
+struct GroupWork {
+    a: Vec<f64>,
+    lower: Vec<f64>,
+    linv: Vec<f64>,
+    kme: Vec<f64>,
+    e: Vec<f64>,
+}
+
+impl GroupWork {
+    fn new() -> Self {
+        let square = || vec![0.0; GROUP_MAX * GROUP_MAX];
+        GroupWork {
+            a: square(),
+            lower: square(),
+            linv: square(),
+            kme: vec![0.0; GROUP_MAX * 4],
+            e: vec![0.0; GROUP_MAX * 4],
+        }
+    }
+}
+
 /// `inv = L^-1` (row major) of the Cholesky factor `A = L L^T` of a symmetric `g x g` matrix (row
-/// major, `g <= GROUP_MAX`); false when `A` is not positive definite.
-fn cholesky_inverse(a: &[f64], g: usize, inv: &mut [f64]) -> bool {
-    let mut lo = [0.0; GROUP_MAX * GROUP_MAX];
+/// major), with `lo` (`g x g`) as work; false when `A` is not positive definite.
+fn cholesky_inverse(a: &[f64], g: usize, lo: &mut [f64], inv: &mut [f64]) -> bool {
     for j in 0..g {
         let d = a[j * g + j] - (0..j).map(|c| lo[j * g + c] * lo[j * g + c]).sum::<f64>();
         if !(d > 0.0 && d.is_finite()) {
@@ -598,7 +896,17 @@ fn cholesky_inverse(a: &[f64], g: usize, inv: &mut [f64]) -> bool {
 
 /// A member's end values of `v` (0 for restrained DOFs).
 fn gather(v: &[f64], ends: &[u32; 12]) -> [f64; 12] {
-    std::array::from_fn(|q| if ends[q] == RESTRAINED { 0.0 } else { v[ends[q] as usize] })
+    std::array::from_fn(|q| value_at(v, ends[q]))
+}
+
+/// `v[eq]`, or 0 for a restrained DOF.
+#[inline(always)]
+fn value_at(v: &[f64], eq: u32) -> f64 {
+    if eq == RESTRAINED {
+        0.0
+    } else {
+        v[eq as usize]
+    }
 }
 
 impl PreparedFrame {
@@ -628,29 +936,28 @@ impl PreparedFrame {
         let mut start = start_vector(n);
         sub.w_inv(&mut start, 1);
         let start = sub.compact(&start, 1);
-        let mut ends = vec![0.0; sub.n_end];
-        let mut result = lanczos(start, |x: &[f64], y: &mut [f64]| sub.apply(x, y, &mut ends), opts.modes);
-        result.vectors = sub.expand(&result.vectors, result.mu.len());
-        sub.w_inv_t(&mut result.vectors, result.mu.len());
+        let values = self.factor.to_single();
+        let single = SingleFactor { factor: &self.factor, values: &values };
+        let pairs = sub.eigenpairs(&single, start, opts.modes)?;
+        let (result, steps, any_positive) = (pairs.refined, pairs.steps, pairs.any_positive);
         let n_interior = sub.n_chains * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result
-            .vectors
+            .shapes
             .chunks_exact(n.max(1))
             .map(|v| mode_shape(&self.dofs, sub.n_end, v, model.nodes.len(), n_interior))
             .collect();
-        if opts.modes > 0 && result.mu.is_empty() && result.any_positive {
-            return Err(Error::BucklingNotConverged { requested: opts.modes, steps: result.steps });
+        if opts.modes > 0 && result.mu.is_empty() && any_positive {
+            return Err(Error::BucklingNotConverged { requested: opts.modes, steps });
         }
         let factors: Vec<f64> = result.mu.iter().map(|m| 1.0 / m).collect();
-        result.vectors.clear();
         Ok(BucklingResult {
-            converged: factors.len() == opts.modes || !result.any_positive,
+            converged: factors.len() == opts.modes || !any_positive,
             factors,
             modes: shapes,
             subdivisions: opts.subdivisions,
             torsion: opts.torsion,
             n_dofs: n,
-            lanczos_steps: result.steps,
+            lanczos_steps: steps,
         })
     }
 }
@@ -686,6 +993,35 @@ fn mode_shape(dofs: &DofMap, n_end: usize, v: &[f64], n_nodes: usize, n_interior
     shape
 }
 
+/// The result of [`Subdivided::eigenpairs`].
+struct Eigenpairs {
+    refined: Refined,
+    /// Lanczos steps of both runs.
+    steps: usize,
+    /// Whether the operator has a positive eigenvalue (see [`Lanczos::any_positive`]).
+    any_positive: bool,
+}
+
+/// The refined eigenpairs of [`Subdivided::rayleigh_ritz`].
+struct Refined {
+    /// Positive eigenvalues of the operator, descending.
+    mu: Vec<f64>,
+    /// Their mode shapes `W^-T v`, the columns of a column-major block in the full layout.
+    shapes: Vec<f64>,
+    /// The largest relative residual `|A v - mu v| / mu` (0 without pairs).
+    residual: f64,
+}
+
+/// Lanczos accepts a Ritz pair when its residual bound `beta_m |s_m| <= TOLERANCE mu`.
+const TOLERANCE: f64 = 1e-5;
+
+/// The true residual `|A v - mu v| / mu` (unit `v`, exact operator) a pair refined from the
+/// single-precision run must meet. The rounding of the factor changes the residuals by about
+/// 1e-9 on the test grids, so a pair Lanczos accepted just under [`TOLERANCE`] still passes with
+/// this slack; a larger miss means the rounded factor is too coarse for the model (a
+/// near-mechanism), and the exact run decides.
+const REFINED_TOLERANCE: f64 = 1.25 * TOLERANCE;
+
 struct Lanczos {
     /// Converged largest positive eigenvalues of the operator, descending.
     mu: Vec<f64>,
@@ -707,7 +1043,7 @@ fn wanted_ritz(theta: &[f64], last: impl Fn(usize) -> f64, b: f64, wanted: usize
     let scale = theta.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
     let mut positive = order.into_iter().filter(|&i| theta[i] > 1e-10 * scale).peekable();
     let any_positive = positive.peek().is_some();
-    let take = positive.take(wanted).map(|i| (i, b * last(i).abs() <= 1e-5 * theta[i])).collect();
+    let take = positive.take(wanted).map(|i| (i, b * last(i).abs() <= TOLERANCE * theta[i])).collect();
     (take, any_positive)
 }
 
@@ -1030,13 +1366,186 @@ mod tests {
     #[test]
     fn chain_factors_invert_the_interior_block() {
         let mut chol = vec![4.0, 2.0, 2.0, 3.0];
-        let mut linv = [0.0; 4];
-        assert!(cholesky_inverse(&chol, 2, &mut linv));
+        let (mut lo, mut linv) = ([0.0; 4], [0.0; 4]);
+        assert!(cholesky_inverse(&chol, 2, &mut lo, &mut linv));
         // L^-1 A L^-T = I
         let l = DMatrix::from_row_slice(2, 2, &linv);
         let a = DMatrix::from_row_slice(2, 2, &chol);
         assert!((&l * a * l.transpose() - DMatrix::identity(2, 2)).norm() < 1e-14);
         chol[3] = 0.5;
-        assert!(!cholesky_inverse(&chol, 2, &mut linv));
+        assert!(!cholesky_inverse(&chol, 2, &mut lo, &mut linv));
+    }
+
+    /// A shallow dome grid of `nx x ny` nodes, 10 m x 8 m, on six hinged supports under the default
+    /// roof load, prepared and solved; with `trusses`, every sixth member is a pin-ended bar.
+    fn small_frame(nx: usize, ny: usize, trusses: bool) -> (PreparedFrame, CaseResult) {
+        let mut xyz = Vec::new();
+        for j in 0..ny {
+            for i in 0..nx {
+                let (x, y) = (10.0 * i as f64 / (nx - 1) as f64 - 5.0, 8.0 * j as f64 / (ny - 1) as f64 - 4.0);
+                xyz.extend([x, y, 1.5 - 0.02 * (x * x + y * y)]);
+            }
+        }
+        let mut tri = Vec::new();
+        for j in 0..ny - 1 {
+            for i in 0..nx - 1 {
+                let (a, b, c, d) = (j * nx + i, j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i);
+                tri.extend([a, b, c, a, c, d].map(|v| v as u32));
+            }
+        }
+        let mesh = crate::TriMesh::from_flat(&xyz, &tri).unwrap();
+        let (mut model, _) = crate::frame::build_frame_model(&mesh, &Default::default()).unwrap();
+        if trusses {
+            model.members.iter_mut().step_by(6).for_each(|m| m.truss = true);
+        }
+        let frame = PreparedFrame::new(&model).unwrap();
+        let case = frame.solve(0, &model.load_cases[0]).unwrap();
+        (frame, case)
+    }
+
+    fn axial(case: &CaseResult) -> Vec<f64> {
+        case.member_forces.iter().map(|f| f[6]).collect()
+    }
+
+    /// The member pass one chain at a time in `f64`, in the order of [`Subdivided::member_pass`].
+    fn member_pass_by_chain<const S: usize>(sub: &Subdivided, x: &[f64], y: &mut [f64], ve: &[f64]) {
+        let m = sub.live_len();
+        let mut work = ChainWork::<f64>::new();
+        for mem in sub.members.iter().filter(|m| m.chain.is_some()) {
+            let c = mem.chain.unwrap();
+            let xm: Vec<f64> = (0..m).map(|r| x[sub.live_row(c, r)]).collect();
+            let mut ym = vec![0.0; m];
+            let u = mem.sub.to_local(&gather(ve, &mem.ends));
+            let kg = mem.kg.beam().unwrap();
+            let f = chain_product::<S, f64>(&kg, sub.chain(c), &u, &xm, &mut ym, sub.dead_groups, &mut work);
+            (0..m).for_each(|r| y[sub.live_row(c, r)] = ym[r]);
+            let f = mem.sub.to_global(&f);
+            for (q, &eq) in mem.ends.iter().enumerate() {
+                if eq != RESTRAINED {
+                    y[eq as usize] += f[q];
+                }
+            }
+        }
+        for &i in &sub.unchained {
+            let mem = &sub.members[i];
+            let f = mem.sub.to_global(&mem.kg.local_product(&mem.sub.to_local(&gather(ve, &mem.ends))));
+            for (q, &eq) in mem.ends.iter().enumerate() {
+                if eq != RESTRAINED {
+                    y[eq as usize] -= f[q];
+                }
+            }
+        }
+    }
+
+    /// Four chains side by side ([`F4`] lanes, in the AVX2 and the portable build) give every
+    /// chain exactly the bits of the chain computed alone, with pin-ended bars among the members,
+    /// a part-filled last block, 2 and 3 subdivisions and both torsion treatments.
+    #[test]
+    fn chains_side_by_side_give_the_bits_of_each_chain_alone() {
+        let (frame, case) = small_frame(5, 4, true);
+        for (parts, torsion) in [(2, KgTorsion::Omit), (3, KgTorsion::Omit), (2, KgTorsion::PolarRadius)] {
+            let sub = Subdivided::new(&frame, &axial(&case), parts, torsion).unwrap();
+            assert!(sub.n_chains % LANES != 0 && !sub.unchained.is_empty(), "{} chains", sub.n_chains);
+            let x = sub.compact(&start_vector(sub.n()), 1);
+            let ve: Vec<f64> = start_vector(sub.n_end + 1)[1..].to_vec();
+            let (mut dispatched, mut portable, mut alone) =
+                (vec![0.0; sub.n_live()], vec![0.0; sub.n_live()], vec![0.0; sub.n_live()]);
+            sub.member_pass(&x, &mut dispatched, &ve);
+            sub.member_pass_portable(&x, &mut portable, &ve);
+            with_subdivisions!(parts, S => member_pass_by_chain::<S>(&sub, &x, &mut alone, &ve));
+            assert!(alone[..sub.n_end].iter().any(|&v| v != 0.0) && alone[sub.n_end..].iter().any(|&v| v != 0.0));
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&dispatched), bits(&alone), "{parts} parts, {torsion:?}");
+            assert_eq!(bits(&portable), bits(&alone), "{parts} parts, {torsion:?}");
+        }
+    }
+
+    /// The compact layout keeps exactly the live rows: back in the full layout a vector is
+    /// unchanged but for its dead rows (zero), and the empty lanes' rows stay zero.
+    #[test]
+    fn the_compact_layout_round_trips_the_live_rows() {
+        let (frame, case) = small_frame(5, 4, true);
+        for torsion in [KgTorsion::Omit, KgTorsion::PolarRadius] {
+            let sub = Subdivided::new(&frame, &axial(&case), 3, torsion).unwrap();
+            let full: Vec<f64> = start_vector(2 * sub.n()).iter().map(|v| v + 1.0).collect();
+            let packed = sub.compact(&full, 2);
+            assert_eq!(packed.len(), 2 * sub.n_live());
+            let nonzero = packed.iter().filter(|&&v| v != 0.0).count();
+            assert_eq!(nonzero, 2 * (sub.n_end + sub.n_chains * sub.live_len()));
+            let back = sub.expand(&packed, 2);
+            for (i, (&b, &f)) in back.iter().zip(&full).enumerate() {
+                let r = i % sub.n();
+                let dead = r >= sub.n_end && (r - sub.n_end) % sub.interior_len() < sub.dead_len();
+                assert_eq!(b, if dead { 0.0 } else { f }, "row {r}");
+            }
+        }
+    }
+
+    /// The compact start vector of a small grid's subdivided model.
+    fn start_of(sub: &Subdivided) -> Vec<f64> {
+        let mut start = start_vector(sub.n());
+        sub.w_inv(&mut start, 1);
+        sub.compact(&start, 1)
+    }
+
+    /// Rayleigh-Ritz with the exact operator returns the exact run's Ritz values, and the same
+    /// pairs from any (non-orthonormal) basis of their span.
+    #[test]
+    fn rayleigh_ritz_gives_the_same_pairs_from_any_basis_of_the_ritz_space() {
+        let (frame, case) = small_frame(7, 6, false);
+        let sub = Subdivided::new(&frame, &axial(&case), 2, KgTorsion::Omit).unwrap();
+        let mut ends = vec![0.0; sub.n_end];
+        let ritz = lanczos(start_of(&sub), |x, y| sub.apply(&frame.factor, x, y, &mut ends), 4);
+        let (k, n, n_live) = (ritz.mu.len(), sub.n(), sub.n_live());
+        assert_eq!(k, 4);
+        let refined = sub.rayleigh_ritz(&ritz).unwrap();
+        for (a, b) in refined.mu.iter().zip(&ritz.mu) {
+            assert!((a - b).abs() <= 1e-12 * b, "{:?} vs {:?}", refined.mu, ritz.mu);
+        }
+        assert!(refined.residual > 0.0 && refined.residual <= TOLERANCE, "residual {}", refined.residual);
+        // the basis Y M, M upper triangular with column j all j + 1
+        let mut mixed = vec![0.0; n_live * k];
+        for j in 0..k {
+            for i in 0..=j {
+                let (src, dst) = (&ritz.vectors[i * n_live..(i + 1) * n_live], j * n_live);
+                mixed[dst..dst + n_live].iter_mut().zip(src).for_each(|(m, v)| *m += (j + 1) as f64 * v);
+            }
+        }
+        let other = sub.rayleigh_ritz(&Lanczos { vectors: mixed, ..ritz }).unwrap();
+        for i in 0..k {
+            assert!((other.mu[i] - refined.mu[i]).abs() <= 1e-12 * refined.mu[i]);
+            let (a, b) = (&other.shapes[i * n..(i + 1) * n], &refined.shapes[i * n..(i + 1) * n]);
+            let sign = dot(a, b).signum();
+            let diff = a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - sign * y).abs()));
+            let size = b.iter().fold(0.0f64, |m, y| m.max(y.abs()));
+            assert!(diff <= 1e-7 * size, "mode {i}: {diff} of {size}");
+        }
+        assert!((other.residual - refined.residual).abs() <= 1e-3 * refined.residual);
+    }
+
+    /// The run on the factor rounded to single precision gives the exact run's buckling factors,
+    /// and an approximate factor too coarse for the tolerance falls back to the exact run.
+    #[test]
+    fn the_rounded_factor_gives_the_exact_pairs_and_a_coarse_one_falls_back() {
+        let (frame, case) = small_frame(7, 6, false);
+        let sub = Subdivided::new(&frame, &axial(&case), 2, KgTorsion::Omit).unwrap();
+        let exact = sub.eigenpairs(&frame.factor, start_of(&sub), 4).unwrap();
+        let values = frame.factor.to_single();
+        let rounded = SingleFactor { factor: &frame.factor, values: &values };
+        let single = sub.eigenpairs(&rounded, start_of(&sub), 4).unwrap();
+        assert_eq!(single.refined.mu.len(), 4);
+        for (a, b) in single.refined.mu.iter().zip(&exact.refined.mu) {
+            assert!((a - b).abs() <= 1e-10 * b, "{:?} vs {:?}", single.refined.mu, exact.refined.mu);
+        }
+        assert!(single.refined.residual <= REFINED_TOLERANCE);
+        // every value off by up to 2 %: the refined pairs miss the tolerance, so the exact run
+        // decides
+        let noise = start_vector(values.len());
+        let coarse: Vec<f32> = values.iter().zip(noise).map(|(v, r)| v * (1.0 + 0.04 * r as f32)).collect();
+        let coarse = SingleFactor { factor: &frame.factor, values: &coarse };
+        let fallback = sub.eigenpairs(&coarse, start_of(&sub), 4).unwrap();
+        assert_eq!(fallback.refined.mu, exact.refined.mu);
+        assert_eq!(fallback.refined.shapes, exact.refined.shapes);
+        assert!(fallback.steps > exact.steps);
     }
 }

@@ -18,6 +18,7 @@
 //! The global matrices are built directly from outer products of the axis vectors
 //! (`R^T K_loc R = sum K_loc[a][b] r_a r_b^T` for each 3x3 block), ten times cheaper than `T^T K T`.
 
+use super::lanes::Real;
 use super::section::SectionProperties;
 use crate::error::{Error, Result};
 use serde::Serialize;
@@ -226,40 +227,55 @@ impl Element {
         GeometricCoefficients {
             truss: self.truss,
             string: n / l,
-            shear: 1.2 * n / l,
-            coupling: n / 10.0,
-            rotation_near: 2.0 * n * l / 15.0,
-            rotation_far: -n * l / 30.0,
-            torsion: if torsion == KgTorsion::PolarRadius { n * self.ip_over_a / l } else { 0.0 },
+            beam: BeamGeometric {
+                shear: 1.2 * n / l,
+                coupling: n / 10.0,
+                rotation_near: 2.0 * n * l / 15.0,
+                rotation_far: -n * l / 30.0,
+                torsion: if torsion == KgTorsion::PolarRadius { n * self.ip_over_a / l } else { 0.0 },
+            },
         }
     }
 
     /// Global element displacements (12) to local axes.
     #[inline]
     pub fn to_local(&self, ug: &[f64; 12]) -> [f64; 12] {
-        let mut d = [0.0; 12];
-        for blk in 0..4 {
-            let v = [ug[3 * blk], ug[3 * blk + 1], ug[3 * blk + 2]];
-            for (r, axis) in self.axes.iter().enumerate() {
-                d[3 * blk + r] = dot(*axis, v);
-            }
-        }
-        d
+        rotate_to_local(&self.axes, ug)
     }
 
     /// Local end forces to global axes.
     #[inline]
     pub fn to_global(&self, f: &[f64; 12]) -> [f64; 12] {
-        let mut g = [0.0; 12];
-        for blk in 0..4 {
-            for (r, axis) in self.axes.iter().enumerate() {
-                for c in 0..3 {
-                    g[3 * blk + c] += axis[c] * f[3 * blk + r];
-                }
+        rotate_to_global(&self.axes, f)
+    }
+}
+
+/// Global element values (12: translation and rotation at each end) to the local axes `axes`
+/// (rows x, y, z), each component `a_0 v_0 + a_1 v_1 + a_2 v_2`; for one member or four
+/// ([`Real`]).
+#[inline(always)]
+pub(crate) fn rotate_to_local<T: Real>(axes: &[[T; 3]; 3], ug: &[T; 12]) -> [T; 12] {
+    let mut d = [T::splat(0.0); 12];
+    for blk in 0..4 {
+        for (r, a) in axes.iter().enumerate() {
+            d[3 * blk + r] = a[0] * ug[3 * blk] + a[1] * ug[3 * blk + 1] + a[2] * ug[3 * blk + 2];
+        }
+    }
+    d
+}
+
+/// Local element values back to global axes (the transpose of [`rotate_to_local`]).
+#[inline(always)]
+pub(crate) fn rotate_to_global<T: Real>(axes: &[[T; 3]; 3], f: &[T; 12]) -> [T; 12] {
+    let mut g = [T::splat(0.0); 12];
+    for blk in 0..4 {
+        for (r, axis) in axes.iter().enumerate() {
+            for c in 0..3 {
+                g[3 * blk + c] += axis[c] * f[3 * blk + r];
             }
         }
-        g
     }
+    g
 }
 
 /// The scalars of an element's local geometric stiffness under one axial force `N` (McGuire et
@@ -271,28 +287,55 @@ impl Element {
 pub struct GeometricCoefficients {
     truss: bool,
     string: f64,
-    shear: f64,
-    coupling: f64,
-    rotation_near: f64,
-    rotation_far: f64,
-    torsion: f64,
+    beam: BeamGeometric<f64>,
 }
 
 impl GeometricCoefficients {
     /// `Kg d` in local axes for local end displacements `d`.
     #[inline]
     pub fn local_product(&self, d: &[f64; 12]) -> [f64; 12] {
+        if !self.truss {
+            return self.beam.product(d);
+        }
         let mut f = [0.0; 12];
         for a in 0..2 {
             for b in 0..2 {
                 let s = if a == b { 1.0 } else { -1.0 };
                 let (ra, rb) = (6 * a, 6 * b);
-                if self.truss {
-                    f[ra + 1] += s * self.string * d[rb + 1];
-                    f[ra + 2] += s * self.string * d[rb + 2];
-                    continue;
-                }
-                let (ca, cb) = (if a == 0 { 1.0 } else { -1.0 }, if b == 0 { 1.0 } else { -1.0 });
+                f[ra + 1] += s * self.string * d[rb + 1];
+                f[ra + 2] += s * self.string * d[rb + 2];
+            }
+        }
+        f
+    }
+
+    /// The beam scalars; `None` for a pin-ended bar.
+    pub(crate) fn beam(&self) -> Option<BeamGeometric<f64>> {
+        (!self.truss).then_some(self.beam)
+    }
+}
+
+/// The scalars of a beam element's local geometric stiffness ([`GeometricCoefficients`]), for one
+/// member or four ([`Real`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BeamGeometric<T> {
+    pub shear: T,
+    pub coupling: T,
+    pub rotation_near: T,
+    pub rotation_far: T,
+    pub torsion: T,
+}
+
+impl<T: Real> BeamGeometric<T> {
+    /// `Kg d` in local axes for local end displacements `d`.
+    #[inline(always)]
+    pub fn product(&self, d: &[T; 12]) -> [T; 12] {
+        let mut f = [T::splat(0.0); 12];
+        for a in 0..2 {
+            for b in 0..2 {
+                let s = T::splat(if a == b { 1.0 } else { -1.0 });
+                let (ra, rb) = (6 * a, 6 * b);
+                let (ca, cb) = (T::splat(if a == 0 { 1.0 } else { -1.0 }), T::splat(if b == 0 { 1.0 } else { -1.0 }));
                 let t = s * self.shear;
                 f[ra + 1] += t * d[rb + 1];
                 f[ra + 2] += t * d[rb + 2];

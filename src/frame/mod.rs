@@ -24,6 +24,7 @@ pub mod buckling;
 mod cholesky;
 pub mod element;
 pub mod export;
+mod lanes;
 pub mod loads;
 pub mod material;
 pub mod model;

@@ -7,7 +7,7 @@ use super::element::{mat_vec, Element};
 use super::model::{FrameModel, LoadCase, Member, Support};
 use super::supernodes::Supernodes;
 use super::supports::check_rigid_body_restraint;
-use super::trisolve::{self, Direction};
+use super::trisolve::{self, Direction, FactorValue};
 use crate::error::{Error, Result};
 use serde::Serialize;
 use std::sync::Arc;
@@ -30,6 +30,46 @@ pub(crate) struct Factor {
     scale: Vec<f64>,
     /// The scaled matrix `Ks` (lower triangle on the pattern), kept for residuals.
     scaled: Vec<f64>,
+}
+
+/// The half solves with a Cholesky factor `K = L_K L_K^T`, `L_K = S^-1 L` (`S` the unit-diagonal
+/// scaling), on the `k` columns of a column-major block: column `c` is
+/// `x[c * stride..c * stride + n]` (`n` the number of equations). One pass over the factor serves
+/// all columns.
+pub(crate) trait HalfSolve {
+    /// `X = L_K^-1 X`.
+    fn half_solve_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize);
+    /// `X = L_K^-T X`.
+    fn half_solve_transpose_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize);
+}
+
+impl HalfSolve for Factor {
+    fn half_solve_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
+        self.half_solve_with(&self.l_values, x, n, k, stride, Direction::Forward);
+    }
+
+    fn half_solve_transpose_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
+        self.half_solve_with(&self.l_values, x, n, k, stride, Direction::Backward);
+    }
+}
+
+/// A factor with its values rounded to single precision ([`Factor::to_single`]): half the bytes
+/// per solve, the arithmetic still double. Its solves are exact ones with the rounded factor
+/// `L~ = L + E`, `|E| <= 2^-24 |L|` entry by entry, i.e. with the matrix `L~ L~^T` near `K` (a
+/// perturbation the buckling eigen-solver removes again, see [`super::buckling`]).
+pub(crate) struct SingleFactor<'a> {
+    pub factor: &'a Factor,
+    pub values: &'a [f32],
+}
+
+impl HalfSolve for SingleFactor<'_> {
+    fn half_solve_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
+        self.factor.half_solve_with(self.values, x, n, k, stride, Direction::Forward);
+    }
+
+    fn half_solve_transpose_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
+        self.factor.half_solve_with(self.values, x, n, k, stride, Direction::Backward);
+    }
 }
 
 impl Factor {
@@ -100,27 +140,35 @@ impl Factor {
         d
     }
 
-    /// The factor for [`trisolve::solve`].
-    fn triangular(&self) -> trisolve::Factor<'_> {
-        trisolve::Factor { symbolic: &self.symbolic, values: &self.l_values }
+    /// The factor's values rounded to single precision, for [`SingleFactor`]. They cannot
+    /// overflow: the factor is that of the unit-diagonal scaled matrix, whose rows of `L` have unit
+    /// length, so every value lies in [-1, 1] (and the pivots above `sqrt(PIVOT_TOLERANCE)`).
+    pub fn to_single(&self) -> Vec<f32> {
+        self.l_values.iter().map(|&v| v as f32).collect()
     }
 
-    /// `X = L_K^-1 X` for the `k` columns of a column-major block, where `K = L_K L_K^T` with
-    /// `L_K = S^-1 L` (`S` the unit-diagonal scaling): column `c` is `x[c * stride..c * stride + n]`
-    /// (`n` the number of equations). One pass over the factor serves all columns.
-    pub fn half_solve_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
-        for c in 0..k {
-            x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
+    /// `X = L_K^-1 X` (forward) or `X = L_K^-T X` (backward) for the `k` columns of a
+    /// column-major block with the factor values `values` (this factor's, or their rounding).
+    fn half_solve_with<T: FactorValue>(
+        &self,
+        values: &[T],
+        x: &mut [f64],
+        n: usize,
+        k: usize,
+        stride: usize,
+        direction: Direction,
+    ) {
+        let scale = |x: &mut [f64]| {
+            for c in 0..k {
+                x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
+            }
+        };
+        if direction == Direction::Forward {
+            scale(x);
         }
-        trisolve::solve(self.triangular(), x, k, stride, Direction::Forward);
-    }
-
-    /// `X = L_K^-T X` for the `k` columns of a column-major block (see
-    /// [`Factor::half_solve_block`]).
-    pub fn half_solve_transpose_block(&self, x: &mut [f64], n: usize, k: usize, stride: usize) {
-        trisolve::solve(self.triangular(), x, k, stride, Direction::Backward);
-        for c in 0..k {
-            x[c * stride..c * stride + n].iter_mut().zip(&self.scale).for_each(|(v, s)| *v *= s);
+        trisolve::solve(trisolve::Factor { symbolic: &self.symbolic, values }, x, k, stride, direction);
+        if direction == Direction::Backward {
+            scale(x);
         }
     }
 

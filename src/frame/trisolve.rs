@@ -20,21 +20,21 @@ use super::supernodes::Supernodes;
 
 /// One supernode: its first column, its number of columns, its block of values (column-major,
 /// [`Supernode::rows`] per column) and its pattern (the rows below its diagonal triangle).
-struct Supernode<'a> {
+struct Supernode<'a, T> {
     start: usize,
     size: usize,
-    values: &'a [f64],
+    values: &'a [T],
     pattern: &'a [usize],
 }
 
-impl<'a> Supernode<'a> {
+impl<'a, T: FactorValue> Supernode<'a, T> {
     /// Rows of its block: the diagonal triangle's and the pattern's.
     fn rows(&self) -> usize {
         self.size + self.pattern.len()
     }
 
     /// Column `c` of its block from row `from` on.
-    fn column(&self, c: usize, from: usize) -> &'a [f64] {
+    fn column(&self, c: usize, from: usize) -> &'a [T] {
         let rows = self.rows();
         &self.values[c * rows + from..(c + 1) * rows]
     }
@@ -50,7 +50,7 @@ impl<'a> Supernode<'a> {
 }
 
 /// The supernodes of a factor with their slices of its values.
-fn supernodes(l: Factor<'_>) -> impl DoubleEndedIterator<Item = Supernode<'_>> + '_ {
+fn supernodes<T: FactorValue>(l: Factor<'_, T>) -> impl DoubleEndedIterator<Item = Supernode<'_, T>> + '_ {
     let Factor { symbolic, values } = l;
     let (begin, end) = (symbolic.supernode_begin(), symbolic.supernode_end());
     let (val_ptr, row_ptr) = (symbolic.col_ptr_for_val(), symbolic.col_ptr_for_row_idx());
@@ -71,11 +71,65 @@ fn work_len(symbolic: &Supernodes) -> usize {
         .unwrap_or(0)
 }
 
-/// A supernodal factor: its structure and the values on it (`symbolic.len_val()`).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Factor<'a> {
+/// A supernodal factor: its structure and the values on it (`symbolic.len_val()`), in double or
+/// single precision ([`FactorValue`]).
+#[derive(Debug)]
+pub(crate) struct Factor<'a, T = f64> {
     pub symbolic: &'a Supernodes,
-    pub values: &'a [f64],
+    pub values: &'a [T],
+}
+
+impl<T> Clone for Factor<'_, T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T> Copy for Factor<'_, T> {}
+
+/// The precision a factor's values are stored in. The arithmetic is always double: a value is
+/// widened as it is read, so a single-precision factor halves the bytes a solve reads (the solves
+/// are memory-bound) while its result is the exact double-precision solve with the rounded factor.
+pub(crate) trait FactorValue: Copy {
+    /// The value as a double (exact).
+    fn widen(self) -> f64;
+
+    /// [`dot4`] in AVX2 registers, one per column: the same products and sums in the same order.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    unsafe fn dot4_avx2(columns: [&[Self]; 4], b: &[f64]) -> [f64; 4];
+}
+
+impl FactorValue for f64 {
+    #[inline(always)]
+    fn widen(self) -> f64 {
+        self
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    unsafe fn dot4_avx2(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
+        // SAFETY: the caller guarantees AVX2; a column's four values at `p` are in bounds
+        // (`dot4_avx2_with` reads `p..p + 4` only below each column's length).
+        unsafe { dot4_avx2_with(columns, b, |p| std::arch::x86_64::_mm256_loadu_pd(p)) }
+    }
+}
+
+impl FactorValue for f32 {
+    #[inline(always)]
+    fn widen(self) -> f64 {
+        f64::from(self)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    unsafe fn dot4_avx2(columns: [&[f32]; 4], b: &[f64]) -> [f64; 4] {
+        use std::arch::x86_64::{_mm256_cvtps_pd, _mm_loadu_ps};
+        // SAFETY: as for f64; the four f32 at `p` are widened exactly.
+        unsafe { dot4_avx2_with(columns, b, |p| _mm256_cvtps_pd(_mm_loadu_ps(p))) }
+    }
 }
 
 /// Which triangle to solve with: `L` (forward substitution) or `L^T` (backward).
@@ -91,7 +145,7 @@ pub(crate) enum Direction {
 ///
 /// # Panics
 /// When the values do not match the symbolic factor or `x` is too short for the block.
-pub(crate) fn solve(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, direction: Direction) {
+pub(crate) fn solve<T: FactorValue>(l: Factor<'_, T>, x: &mut [f64], k: usize, stride: usize, direction: Direction) {
     let n = l.symbolic.nrows();
     assert_eq!(l.values.len(), l.symbolic.len_val(), "factor values do not match the symbolic factor");
     assert!(k == 0 || (stride >= n && x.len() >= (k - 1) * stride + n), "right-hand side block too short");
@@ -111,20 +165,35 @@ pub(crate) fn solve(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, direc
 /// [`solve`]'s loops compiled for AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn solve_avx2(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, work: &mut [f64], direction: Direction) {
+unsafe fn solve_avx2<T: FactorValue>(
+    l: Factor<'_, T>,
+    x: &mut [f64],
+    k: usize,
+    stride: usize,
+    work: &mut [f64],
+    direction: Direction,
+) {
     match direction {
         Direction::Forward => forward_portable(l, x, k, stride, work),
         Direction::Backward => backward_portable(l, x, k, stride, work, |c, b| {
             // SAFETY: this function only runs where AVX2 is available.
-            unsafe { dot4_avx2(c, b) }
+            unsafe { T::dot4_avx2(c, b) }
         }),
     }
 }
 
-/// [`dot4`] in AVX2 registers, one per column: the same products and sums in the same order.
+/// [`dot4`] in AVX2 registers, one per column, the columns' values loaded four at a time as
+/// doubles by `load4`: the same products and sums in the same order.
+///
+/// # Safety
+/// The CPU must support AVX2, and `load4(p)` must read only the four values at `p`.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn dot4_avx2(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
+unsafe fn dot4_avx2_with<T: FactorValue>(
+    columns: [&[T]; 4],
+    b: &[f64],
+    load4: impl Fn(*const T) -> std::arch::x86_64::__m256d,
+) -> [f64; 4] {
     use std::arch::x86_64::{_mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd};
     let whole = b.len() / 4 * 4;
     assert!(columns.iter().all(|c| c.len() == b.len()), "columns as long as b");
@@ -134,7 +203,7 @@ unsafe fn dot4_avx2(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
         let y = unsafe { _mm256_loadu_pd(b.as_ptr().add(r)) };
         for (a, col) in acc.iter_mut().zip(&columns) {
             // SAFETY: as above.
-            *a = _mm256_add_pd(*a, _mm256_mul_pd(unsafe { _mm256_loadu_pd(col.as_ptr().add(r)) }, y));
+            *a = _mm256_add_pd(*a, _mm256_mul_pd(load4(unsafe { col.as_ptr().add(r) }), y));
         }
     }
     let mut out = [0.0; 4];
@@ -142,7 +211,7 @@ unsafe fn dot4_avx2(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
         let mut lanes = [0.0; 4];
         // SAFETY: `lanes` holds four f64.
         unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), a) };
-        let tail: f64 = col[whole..].iter().zip(&b[whole..]).map(|(x, y)| x * y).sum();
+        let tail: f64 = col[whole..].iter().zip(&b[whole..]).map(|(x, y)| x.widen() * y).sum();
         *o = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail;
     }
     out
@@ -153,7 +222,7 @@ unsafe fn dot4_avx2(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
 /// column `c` of the block then updates the rows below it (four columns per pass over the update,
 /// so it is loaded once per four), and the update is scattered back into `x`.
 #[inline(always)]
-fn forward_portable(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, work: &mut [f64]) {
+fn forward_portable<T: FactorValue>(l: Factor<'_, T>, x: &mut [f64], k: usize, stride: usize, work: &mut [f64]) {
     for s in supernodes(l) {
         let (size, v, col) = (s.size, s.values, |c: usize, from: usize| s.column(c, from));
         let rows = s.rows();
@@ -165,10 +234,10 @@ fn forward_portable(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, work:
                 let block = (size - j).min(4);
                 // the diagonal triangle of columns j..j + block, in sequence
                 for c in j..j + block {
-                    let xj = w[c] * (1.0 / v[c * rows + c]);
+                    let xj = w[c] * (1.0 / v[c * rows + c].widen());
                     w[c] = xj;
                     for (t, a) in w[c + 1..j + block].iter_mut().zip(&col(c, c + 1)[..j + block - c - 1]) {
-                        *t -= a * xj;
+                        *t -= a.widen() * xj;
                     }
                 }
                 let below = j + block;
@@ -176,13 +245,13 @@ fn forward_portable(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, work:
                     let (x0, x1, x2, x3) = (w[j], w[j + 1], w[j + 2], w[j + 3]);
                     let (c0, c1, c2, c3) = (col(j, below), col(j + 1, below), col(j + 2, below), col(j + 3, below));
                     for ((((t, a), b), c), d) in w[below..].iter_mut().zip(c0).zip(c1).zip(c2).zip(c3) {
-                        *t -= (a * x0 + b * x1) + (c * x2 + d * x3);
+                        *t -= (a.widen() * x0 + b.widen() * x1) + (c.widen() * x2 + d.widen() * x3);
                     }
                 } else {
                     for c in j..below {
                         let xj = w[c];
                         for (t, a) in w[below..].iter_mut().zip(col(c, below)) {
-                            *t -= a * xj;
+                            *t -= a.widen() * xj;
                         }
                     }
                 }
@@ -202,13 +271,13 @@ fn forward_portable(l: Factor<'_>, x: &mut [f64], k: usize, stride: usize, work:
 /// already solved below it (one pass over them for the four), then the block's own small
 /// triangle in sequence.
 #[inline(always)]
-fn backward_portable(
-    l: Factor<'_>,
+fn backward_portable<T: FactorValue>(
+    l: Factor<'_, T>,
     x: &mut [f64],
     k: usize,
     stride: usize,
     work: &mut [f64],
-    dot4: impl Fn([&[f64]; 4], &[f64]) -> [f64; 4],
+    dot4: impl Fn([&[T]; 4], &[f64]) -> [f64; 4],
 ) {
     for s in supernodes(l).rev() {
         let (size, v, col) = (s.size, s.values, |c: usize, from: usize| s.column(c, from));
@@ -233,9 +302,9 @@ fn backward_portable(
                 for c in (first..end).rev() {
                     let mut t = w[c] - products[c - first];
                     for r in c + 1..end {
-                        t -= v[c * rows + r] * w[r];
+                        t -= v[c * rows + r].widen() * w[r];
                     }
-                    w[c] = t * (1.0 / v[c * rows + c]);
+                    w[c] = t * (1.0 / v[c * rows + c].widen());
                 }
                 end = first;
             }
@@ -246,21 +315,21 @@ fn backward_portable(
 
 /// The four dot products `columns[i] . b`, each exactly as [`dot`] would sum it.
 #[inline(always)]
-fn dot4(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
+fn dot4<T: FactorValue>(columns: [&[T]; 4], b: &[f64]) -> [f64; 4] {
     let [c0, c1, c2, c3] = columns;
     let (mut a0, mut a1, mut a2, mut a3) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
     let chunks = b.chunks_exact(4).zip(c0.chunks_exact(4)).zip(c1.chunks_exact(4)).zip(c2.chunks_exact(4));
     for ((((y, x0), x1), x2), x3) in chunks.zip(c3.chunks_exact(4)) {
         for i in 0..4 {
-            a0[i] += x0[i] * y[i];
-            a1[i] += x1[i] * y[i];
-            a2[i] += x2[i] * y[i];
-            a3[i] += x3[i] * y[i];
+            a0[i] += x0[i].widen() * y[i];
+            a1[i] += x1[i].widen() * y[i];
+            a2[i] += x2[i].widen() * y[i];
+            a3[i] += x3[i].widen() * y[i];
         }
     }
     let whole = b.len() / 4 * 4;
-    let finish = |a: [f64; 4], col: &[f64]| {
-        let tail: f64 = col[whole..].iter().zip(&b[whole..]).map(|(x, y)| x * y).sum();
+    let finish = |a: [f64; 4], col: &[T]| {
+        let tail: f64 = col[whole..].iter().zip(&b[whole..]).map(|(x, y)| x.widen() * y).sum();
         (a[0] + a[1]) + (a[2] + a[3]) + tail
     };
     [finish(a0, c0), finish(a1, c1), finish(a2, c2), finish(a3, c3)]
@@ -268,13 +337,13 @@ fn dot4(columns: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
 
 /// `a . b` in four interleaved partial sums, a fixed order whatever the vector width.
 #[inline(always)]
-pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+pub(crate) fn dot<T: FactorValue>(a: &[T], b: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
+    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x.widen() * y).sum();
     for (x, y) in ca.zip(cb) {
         for i in 0..4 {
-            acc[i] += x[i] * y[i];
+            acc[i] += x[i].widen() * y[i];
         }
     }
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
@@ -428,6 +497,30 @@ mod tests {
         solve(factor, &mut dispatched, 2, n, Direction::Forward);
         solve(factor, &mut dispatched, 2, n, Direction::Backward);
         assert_eq!(portable, dispatched);
+    }
+
+    /// A single-precision factor solves exactly as the double-precision factor holding the same
+    /// (rounded) values, bit for bit, in the AVX2 and the portable build.
+    #[test]
+    fn a_single_precision_factor_solves_as_its_values_widened() {
+        let (a, symbolic, l) = factored(80);
+        let s = &Supernodes::from_faer(&symbolic);
+        let single: Vec<f32> = l.iter().map(|&v| v as f32).collect();
+        let widened: Vec<f64> = single.iter().map(|&v| f64::from(v)).collect();
+        assert!(widened.iter().zip(&l).any(|(w, v)| w != v), "the rounding changes values");
+        let n = a.nrows();
+        let mut work = vec![0.0; work_len(s)];
+        let mut by_single = block(n, 3, n);
+        let (mut by_widened, mut portable) = (by_single.clone(), by_single.clone());
+        for direction in [Direction::Forward, Direction::Backward] {
+            solve(Factor { symbolic: s, values: &single }, &mut by_single, 3, n, direction);
+            solve(Factor { symbolic: s, values: &widened }, &mut by_widened, 3, n, direction);
+        }
+        let factor = Factor { symbolic: s, values: &single[..] };
+        forward_portable(factor, &mut portable, 3, n, &mut work);
+        backward_portable(factor, &mut portable, 3, n, &mut work, dot4);
+        assert_eq!(by_single, by_widened);
+        assert_eq!(by_single, portable);
     }
 
     #[test]
