@@ -114,7 +114,8 @@ macro_rules! with_subdivisions {
 }
 
 /// One node's six values (translation, rotation) from global to local axes (`axes` as rows).
-fn node_to_local(axes: &[[f64; 3]; 3], v: &[f64]) -> [f64; 6] {
+#[inline(always)]
+fn node_to_local<T: Real>(axes: &[[T; 3]; 3], v: &[T]) -> [T; 6] {
     std::array::from_fn(|d| {
         let (a, w) = (axes[d % 3], &v[3 * (d / 3)..3 * (d / 3) + 3]);
         a[0] * w[0] + a[1] * w[1] + a[2] * w[2]
@@ -122,7 +123,8 @@ fn node_to_local(axes: &[[f64; 3]; 3], v: &[f64]) -> [f64; 6] {
 }
 
 /// One node's six local values back to global axes.
-fn node_to_global(axes: &[[f64; 3]; 3], v: &[f64]) -> [f64; 6] {
+#[inline(always)]
+fn node_to_global<T: Real>(axes: &[[T; 3]; 3], v: &[T]) -> [T; 6] {
     let [ax, ay, az] = axes;
     std::array::from_fn(|i| {
         let (h, c) = (i / 3, i % 3);
@@ -169,16 +171,15 @@ struct Subdivided<'a> {
     /// Leading groups of [`GROUPS`] left out of the compact layout: 1 (axial), or 2 (axial and
     /// twist) when the torsional term of Kg is omitted.
     dead_groups: usize,
-    /// Per chain, [`Subdivided::chain_len`] values: for each group of [`GROUPS`], its `L^-1`
-    /// (`g x g` row major, `g` the group's interior DOFs) and then `E = K_mm^-1 K_me` (`g x 2 l`
-    /// row major: columns the group's `l` DOFs at end i, then at end j).
-    chain_data: Vec<f64>,
-    /// The chains four by four, for the member pass.
+    /// The chains four by four ([`ChainBlock`]).
     blocks: Vec<ChainBlock>,
+    /// Per block, [`Subdivided::chain_len`] values, lane `l` those of the block's chain `l`: for
+    /// each group of [`GROUPS`], its `L^-1` (`g x g` row major, `g` the group's interior DOFs)
+    /// and then `E = K_mm^-1 K_me` (`g x 2 l` row major: columns the group's `l` DOFs at end i,
+    /// then at end j).
+    block_data: Vec<F4>,
     /// The members without a chain (pin-ended bars, or every member when `parts == 1`).
     unchained: Vec<usize>,
-    /// Per block, its chains' `chain_data` side by side ([`Subdivided::chain_len`] values).
-    block_data: Vec<F4>,
 }
 
 /// Chains side by side in a [`ChainBlock`]: the width of [`F4`].
@@ -256,24 +257,23 @@ impl<'a> Subdivided<'a> {
             members,
             n_chains,
             dead_groups,
-            chain_data,
             blocks: vec![],
-            unchained: vec![],
             block_data: vec![],
+            unchained: vec![],
         };
-        sub.build_blocks();
+        sub.build_blocks(&chain_data);
         Ok(sub)
     }
 
     /// [`Subdivided::blocks`], [`Subdivided::block_data`] and [`Subdivided::unchained`] from the
-    /// members.
-    fn build_blocks(&mut self) {
+    /// members and their chains' data (`chain_data`, [`Subdivided::chain_len`] values per chain).
+    fn build_blocks(&mut self, chain_data: &[f64]) {
         let len = self.chain_len();
         let chains: Vec<&MemberChain> = self.members.iter().filter(|m| m.chain.is_some()).collect();
         let mut blocks = Vec::with_capacity(chains.len().div_ceil(LANES));
         // chains are numbered in member order, so lane l of block b is chain LANES b + l
         let mut data = vec![F4::default(); chains.len().div_ceil(LANES) * len];
-        for (c, values) in self.chain_data.chunks_exact(len.max(1)).enumerate() {
+        for (c, values) in chain_data.chunks_exact(len.max(1)).enumerate() {
             let block = &mut data[c / LANES * len..(c / LANES + 1) * len];
             block.iter_mut().zip(values).for_each(|(d, &v)| d.0[c % LANES] = v);
         }
@@ -366,15 +366,9 @@ impl<'a> Subdivided<'a> {
         6 * (self.parts - 1)
     }
 
-    /// Values per chain in `chain_data`.
+    /// Values per chain in [`Subdivided::block_data`].
     fn chain_len(&self) -> usize {
         GROUPS.iter().map(|d| group_len(d.len(), self.parts)).sum()
-    }
-
-    /// A chain's data.
-    fn chain(&self, c: usize) -> &[f64] {
-        let len = self.chain_len();
-        &self.chain_data[c * len..(c + 1) * len]
     }
 
     /// `Z = W^-1 Z` in place for the `p` columns of the column-major `n x p` block `z`, the
@@ -389,28 +383,27 @@ impl<'a> Subdivided<'a> {
         self.frame.factor.half_solve_block(z, ne, p, n);
     }
 
-    /// The chain part of [`Subdivided::w_inv`] for `S = parts`: per chain, its interior rows
-    /// rotated to local axes, then [`interior_forces`].
+    /// The chain part of [`Subdivided::w_inv`] for `S = parts`: per chain (four at a time, see
+    /// [`ChainBlock`]), its interior rows rotated to local axes, then [`interior_forces`].
     fn w_inv_chains<const S: usize>(&self, z: &mut [f64], p: usize) {
         let (n, m, ne) = (self.n(), self.interior_len(), self.n_end);
-        let mut forces = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
+        let mut forces = [F4::default(); 6 * (MAX_SUBDIVISIONS + 1)];
         for zc in z.chunks_exact_mut(n).take(p) {
             let (ze, zm) = zc.split_at_mut(ne);
-            for mem in &self.members {
-                let Some(c) = mem.chain else { continue };
-                let y = &mut zm[c * m..(c + 1) * m];
-                for (t, yt) in y.chunks_exact(6).enumerate() {
-                    forces[6 * t + 6..6 * t + 12].copy_from_slice(&node_to_local(&mem.sub.axes, yt));
+            for (b, block) in self.blocks.iter().enumerate() {
+                let chains = &mut zm[LANES * b * m..(LANES * b + block.lanes) * m];
+                let mut rows = lanes_of(chains, m);
+                for t in 0..S - 1 {
+                    forces[6 * t + 6..6 * t + 12].copy_from_slice(&node_to_local(&block.axes, &rows[6 * t..6 * t + 6]));
                 }
                 // f = -K_em K_mm^-1 z_m = -E^T z_m in local axes
-                let mut f = [0.0; 12];
-                interior_forces::<S, f64>(self.chain(c), &forces, y, &mut f, 0);
-                let f = mem.sub.to_global(&f);
-                for (q, &eq) in mem.ends.iter().enumerate() {
-                    if eq != RESTRAINED {
-                        ze[eq as usize] += f[q];
-                    }
+                let mut f = [F4::default(); 12];
+                interior_forces::<S, F4>(self.block(b), &forces, &mut rows[..m], &mut f, 0);
+                for (l, chain) in chains.chunks_exact_mut(m).enumerate() {
+                    chain.iter_mut().zip(&rows).for_each(|(v, r)| *v = r.0[l]);
                 }
+                let f = rotate_to_global(&block.axes, &f);
+                block.scatter_add(&f, ze);
             }
         }
     }
@@ -427,20 +420,22 @@ impl<'a> Subdivided<'a> {
         with_subdivisions!(self.parts, S => self.w_inv_t_chains::<S>(x, p));
     }
 
-    /// The chain part of [`Subdivided::w_inv_t`] for `S = parts`: per chain,
+    /// The chain part of [`Subdivided::w_inv_t`] for `S = parts`: per chain (four at a time),
     /// [`interior_displacements`] rotated back to global axes.
     fn w_inv_t_chains<const S: usize>(&self, x: &mut [f64], p: usize) {
         let (n, m, ne) = (self.n(), self.interior_len(), self.n_end);
-        let mut disp = [0.0; 6 * (MAX_SUBDIVISIONS + 1)];
+        let mut disp = [F4::default(); 6 * (MAX_SUBDIVISIONS + 1)];
         for xc in x.chunks_exact_mut(n).take(p) {
             let (xe, xm) = xc.split_at_mut(ne);
-            for mem in &self.members {
-                let Some(c) = mem.chain else { continue };
-                let u = mem.sub.to_local(&gather(xe, &mem.ends));
-                let y = &mut xm[c * m..(c + 1) * m];
-                interior_displacements::<S, f64>(self.chain(c), &u, y, &mut disp, 0);
-                for (t, yt) in y.chunks_exact_mut(6).enumerate() {
-                    yt.copy_from_slice(&node_to_global(&mem.sub.axes, &disp[6 * t + 6..6 * t + 12]));
+            for (b, block) in self.blocks.iter().enumerate() {
+                let u = rotate_to_local(&block.axes, &block.gather(xe));
+                let chains = &mut xm[LANES * b * m..(LANES * b + block.lanes) * m];
+                interior_displacements::<S, F4>(self.block(b), &u, &lanes_of(chains, m)[..m], &mut disp, 0);
+                for t in 0..S - 1 {
+                    let node = node_to_global(&block.axes, &disp[6 * t + 6..6 * t + 12]);
+                    for (l, chain) in chains.chunks_exact_mut(m).enumerate() {
+                        chain[6 * t..6 * t + 6].iter_mut().zip(&node).for_each(|(v, g)| *v = g.0[l]);
+                    }
                 }
             }
         }
@@ -583,13 +578,7 @@ impl<'a> Subdivided<'a> {
         let mut work = ChainWork::new();
         // (no blocks when m = 0: one sub-element per member)
         for (b, (block, xb)) in self.blocks.iter().zip(x[ne..].chunks_exact((LANES * m).max(1))).enumerate() {
-            let mut ug = [F4::default(); 12];
-            for (l, ends) in block.ends.iter().enumerate() {
-                for (g, &eq) in ug.iter_mut().zip(ends) {
-                    g.0[l] = value_at(ve, eq);
-                }
-            }
-            let u = rotate_to_local(&block.axes, &ug);
+            let u = rotate_to_local(&block.axes, &block.gather(ve));
             for (r, v) in rows[..m].iter_mut().enumerate() {
                 *v = F4(xb[LANES * r..LANES * r + LANES].try_into().expect("a row of the block"));
             }
@@ -597,14 +586,7 @@ impl<'a> Subdivided<'a> {
             for (r, v) in out[..m].iter().enumerate() {
                 ym[LANES * (m * b + r)..LANES * (m * b + r + 1)].copy_from_slice(&v.0);
             }
-            let f = rotate_to_global(&block.axes, &f);
-            for (l, ends) in block.ends.iter().enumerate().take(block.lanes) {
-                for (q, &eq) in ends.iter().enumerate() {
-                    if eq != RESTRAINED {
-                        ye[eq as usize] += f[q].0[l];
-                    }
-                }
-            }
+            block.scatter_add(&rotate_to_global(&block.axes, &f), ye);
         }
         for mem in self.unchained.iter().map(|&i| &self.members[i]) {
             let f = mem.sub.to_global(&mem.kg.local_product(&mem.sub.to_local(&gather(ve, &mem.ends))));
@@ -616,6 +598,46 @@ impl<'a> Subdivided<'a> {
         }
     }
 }
+
+impl ChainBlock {
+    /// The lanes' end values of `v` (0 for restrained DOFs and empty lanes).
+    #[inline(always)]
+    fn gather(&self, v: &[f64]) -> [F4; 12] {
+        let mut out = [F4::default(); 12];
+        for (l, ends) in self.ends.iter().enumerate() {
+            for (o, &eq) in out.iter_mut().zip(ends) {
+                o.0[l] = value_at(v, eq);
+            }
+        }
+        out
+    }
+
+    /// Adds the lanes' end values `f` to `v`, lane by lane (chain order).
+    #[inline(always)]
+    fn scatter_add(&self, f: &[F4; 12], v: &mut [f64]) {
+        for (l, ends) in self.ends.iter().enumerate().take(self.lanes) {
+            for (q, &eq) in ends.iter().enumerate() {
+                if eq != RESTRAINED {
+                    v[eq as usize] += f[q].0[l];
+                }
+            }
+        }
+    }
+}
+
+/// The rows of up to [`LANES`] consecutive chains (`chains`, `m` rows each) side by side, the
+/// missing lanes zero.
+#[inline(always)]
+fn lanes_of(chains: &[f64], m: usize) -> [F4; MAX_INTERIOR] {
+    let mut rows = [F4::default(); MAX_INTERIOR];
+    for (l, chain) in chains.chunks_exact(m).enumerate() {
+        rows.iter_mut().zip(chain).for_each(|(r, &v)| r.0[l] = v);
+    }
+    rows
+}
+
+/// Most interior DOFs of a chain.
+const MAX_INTERIOR: usize = 6 * (MAX_SUBDIVISIONS - 1);
 
 /// Most live interior rows of a chain.
 const MAX_LIVE: usize = 6 * (MAX_SUBDIVISIONS - 1);
@@ -791,7 +813,7 @@ fn lower_mat_vec<T: Real>(lower: &[T], g: usize, x: &[T], y: &mut [T]) {
     }
 }
 
-/// Appends one DOF group's `L^-1` and `E = K_mm^-1 K_me` (see [`Subdivided::chain_data`]) for a
+/// Appends one DOF group's `L^-1` and `E = K_mm^-1 K_me` (see [`Subdivided::block_data`]) for a
 /// chain of `parts` sub-elements with local stiffness `k`; false when the group's interior
 /// stiffness is not positive definite.
 fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>, work: &mut GroupWork) -> bool {
@@ -1407,6 +1429,11 @@ mod tests {
         case.member_forces.iter().map(|f| f[6]).collect()
     }
 
+    /// Chain `c`'s data (its lane of [`Subdivided::block_data`]).
+    fn chain_data(sub: &Subdivided, c: usize) -> Vec<f64> {
+        sub.block(c / LANES).iter().map(|v| v.0[c % LANES]).collect()
+    }
+
     /// The member pass one chain at a time in `f64`, in the order of [`Subdivided::member_pass`].
     fn member_pass_by_chain<const S: usize>(sub: &Subdivided, x: &[f64], y: &mut [f64], ve: &[f64]) {
         let m = sub.live_len();
@@ -1417,7 +1444,8 @@ mod tests {
             let mut ym = vec![0.0; m];
             let u = mem.sub.to_local(&gather(ve, &mem.ends));
             let kg = mem.kg.beam().unwrap();
-            let f = chain_product::<S, f64>(&kg, sub.chain(c), &u, &xm, &mut ym, sub.dead_groups, &mut work);
+            let data = chain_data(sub, c);
+            let f = chain_product::<S, f64>(&kg, &data, &u, &xm, &mut ym, sub.dead_groups, &mut work);
             (0..m).for_each(|r| y[sub.live_row(c, r)] = ym[r]);
             let f = mem.sub.to_global(&f);
             for (q, &eq) in mem.ends.iter().enumerate() {
