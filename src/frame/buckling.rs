@@ -491,7 +491,7 @@ impl<'a> Subdivided<'a> {
             out
         };
         let (h, gram) = (product(ym, zm), product(ym, ym));
-        let l_inv = gram.cholesky()?.l().try_inverse()?;
+        let l_inv = gram.clone().cholesky()?.l().try_inverse()?;
         let projected = &l_inv * (&h + h.transpose()) * 0.5 * l_inv.transpose();
         let eig = SymmetricEigen::new((&projected + projected.transpose()) * 0.5);
         let all = l_inv.transpose() * &eig.eigenvectors;
@@ -499,32 +499,32 @@ impl<'a> Subdivided<'a> {
         order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]).then(a.cmp(&b)));
         let kept = order.len();
         let s = DMatrix::from_fn(k, kept, |j, i| all[(j, order[i])]);
-        let s = MatRef::from_column_major_slice(s.as_slice(), k, kept);
-        let combine = |basis: MatRef<'_, f64>| {
-            let mut out = vec![0.0; basis.nrows() * kept];
-            let target = MatMut::from_column_major_slice_mut(&mut out, basis.nrows(), kept);
-            matmul(target, Accum::Replace, basis, s, 1.0, Par::Seq);
-            out
-        };
-        let (v, av) = (combine(ym), combine(zm));
         let mu: Vec<f64> = order.iter().map(|&i| eig.eigenvalues[i]).collect();
+        // |A v - mu v|^2 = s^T Z^T Z s - 2 mu s^T Y^T Z s + mu^2 s^T Y^T Y s from the small Gram
+        // matrices (the cancellation costs about eps mu^2, far below the tolerance squared)
+        let z_gram = product(zm, zm);
         let residual = (0..kept).fold(0.0f64, |worst, i| {
-            let (vi, avi) = (&v[i * n_live..(i + 1) * n_live], &av[i * n_live..(i + 1) * n_live]);
-            let r2 = vi.iter().zip(avi).fold(0.0, |acc, (b, a)| acc + (a - mu[i] * b) * (a - mu[i] * b));
+            let si = s.column(i);
+            let form = |m: &DMatrix<f64>| si.dot(&(m * si));
+            let r2 =
+                form(&z_gram) - 2.0 * mu[i] * 0.5 * (form(&h) + form(&h.transpose())) + mu[i] * mu[i] * form(&gram);
             // (a NaN stays, so that it fails the acceptance)
             if worst.is_nan() {
                 worst
             } else {
-                let r = r2.sqrt() / mu[i];
-                if r.is_nan() {
-                    r
+                let r = r2.max(0.0).sqrt() / mu[i];
+                if r2.is_nan() {
+                    f64::NAN
                 } else {
                     worst.max(r)
                 }
             }
         });
-        let refined = Refined { shapes: combine(MatRef::from_column_major_slice(&phi, n, k)), mu, residual };
-        Some(refined)
+        let mut shapes = vec![0.0; n * kept];
+        let target = MatMut::from_column_major_slice_mut(&mut shapes, n, kept);
+        let s = MatRef::from_column_major_slice(s.as_slice(), k, kept);
+        matmul(target, Accum::Replace, MatRef::from_column_major_slice(&phi, n, k), s, 1.0, Par::Seq);
+        Some(Refined { mu, shapes, residual })
     }
 
     /// The Lanczos operator `y = W^-1 G W^-T x` with `G = -Kg`, in one pass over the members
