@@ -219,9 +219,6 @@ impl<'a> Subdivided<'a> {
     fn new(frame: &'a PreparedFrame, axial: &[f64], parts: usize, torsion: KgTorsion) -> Result<Self> {
         let n_end = frame.dofs.n_free;
         let mut members = Vec::with_capacity(frame.elements.len());
-        let chain_len: usize = GROUPS.iter().map(|d| group_len(d.len(), parts)).sum();
-        let mut chain_data = Vec::with_capacity(if parts > 1 { frame.elements.len() * chain_len } else { 0 });
-        let mut work = GroupWork::new();
         let mut n_chains = 0;
         for (e, &n_axial) in frame.elements.iter().zip(axial) {
             let ends = frame.dofs.element_dofs(e);
@@ -235,16 +232,6 @@ impl<'a> Subdivided<'a> {
                 continue;
             }
             let sub = Element { length: e.length / parts as f64, ..*e };
-            let k = sub.local_stiffness();
-            for dofs in GROUPS {
-                if !group_data(&k, dofs, parts, &mut chain_data, &mut work) {
-                    return Err(Error::SingularFrame {
-                        node: e.nodes[0] as usize,
-                        dof: 0,
-                        reason: "a subdivided member's interior stiffness is not positive definite".into(),
-                    });
-                }
-            }
             let kg = sub.geometric_coefficients(n_axial, torsion);
             members.push(MemberChain { sub, kg, ends, chain: Some(n_chains) });
             n_chains += 1;
@@ -261,23 +248,42 @@ impl<'a> Subdivided<'a> {
             block_data: vec![],
             unchained: vec![],
         };
-        sub.build_blocks(&chain_data);
+        sub.build_blocks()?;
         Ok(sub)
     }
 
-    /// [`Subdivided::blocks`], [`Subdivided::block_data`] and [`Subdivided::unchained`] from the
-    /// members and their chains' data (`chain_data`, [`Subdivided::chain_len`] values per chain).
-    fn build_blocks(&mut self, chain_data: &[f64]) {
-        let len = self.chain_len();
+    /// [`Subdivided::blocks`], [`Subdivided::block_data`] (four chains' interior factors at a
+    /// time, lane by lane the bits of one chain at a time) and [`Subdivided::unchained`] from the
+    /// members.
+    ///
+    /// # Errors
+    /// [`Error::SingularFrame`] at a chain whose interior stiffness is not positive definite.
+    fn build_blocks(&mut self) -> Result<()> {
+        let (len, parts) = (self.chain_len(), self.parts);
         let chains: Vec<&MemberChain> = self.members.iter().filter(|m| m.chain.is_some()).collect();
         let mut blocks = Vec::with_capacity(chains.len().div_ceil(LANES));
         // chains are numbered in member order, so lane l of block b is chain LANES b + l
         let mut data = vec![F4::default(); chains.len().div_ceil(LANES) * len];
-        for (c, values) in chain_data.chunks_exact(len.max(1)).enumerate() {
-            let block = &mut data[c / LANES * len..(c / LANES + 1) * len];
-            block.iter_mut().zip(values).for_each(|(d, &v)| d.0[c % LANES] = v);
-        }
-        for group in chains.chunks(LANES) {
+        let mut work = GroupWork::<F4>::new();
+        for (group, out) in chains.chunks(LANES).zip(data.chunks_exact_mut(len.max(1))) {
+            // (an empty lane repeats the first chain, and its values are cleared after)
+            let k: [Mat12; LANES] = std::array::from_fn(|l| group.get(l).unwrap_or(&group[0]).sub.local_stiffness());
+            let k: [[F4; 12]; 12] =
+                std::array::from_fn(|r| std::array::from_fn(|c| F4(std::array::from_fn(|l| k[l][r][c]))));
+            let mut offset = 0;
+            for dofs in GROUPS {
+                let end = offset + group_len(dofs.len(), parts);
+                if !group_data(&k, dofs, parts, &mut out[offset..end], &mut work) {
+                    let failing = group.iter().find(|m| chain_data_of(&m.sub, parts).is_none()).unwrap_or(&group[0]);
+                    return Err(Error::SingularFrame {
+                        node: failing.sub.nodes[0] as usize,
+                        dof: 0,
+                        reason: "a subdivided member's interior stiffness is not positive definite".into(),
+                    });
+                }
+                offset = end;
+            }
+            out.iter_mut().for_each(|v| v.0[group.len()..].iter_mut().for_each(|x| *x = 0.0));
             let axes: [[[f64; 3]; 3]; LANES] =
                 std::array::from_fn(|l| group.get(l).map_or([[0.0; 3]; 3], |m| m.sub.axes));
             let zero = BeamGeometric { shear: 0.0, coupling: 0.0, rotation_near: 0.0, rotation_far: 0.0, torsion: 0.0 };
@@ -300,6 +306,7 @@ impl<'a> Subdivided<'a> {
         self.blocks = blocks;
         self.block_data = data;
         self.unchained = (0..self.members.len()).filter(|&i| self.members[i].chain.is_none()).collect();
+        Ok(())
     }
 
     /// A block's data (see [`Subdivided::block_data`]).
@@ -816,14 +823,20 @@ fn lower_mat_vec<T: Real>(lower: &[T], g: usize, x: &[T], y: &mut [T]) {
 /// Appends one DOF group's `L^-1` and `E = K_mm^-1 K_me` (see [`Subdivided::block_data`]) for a
 /// chain of `parts` sub-elements with local stiffness `k`; false when the group's interior
 /// stiffness is not positive definite.
-fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>, work: &mut GroupWork) -> bool {
+fn group_data<T: Real>(
+    k: &[[T; 12]; 12],
+    dofs: &[usize],
+    parts: usize,
+    out: &mut [T],
+    work: &mut GroupWork<T>,
+) -> bool {
     let l = dofs.len();
     let g = l * (parts - 1);
-    let GroupWork { a, lower, linv, kme, e } = work;
-    let (a, lower, linv, kme, e) =
-        (&mut a[..g * g], &mut lower[..g * g], &mut linv[..g * g], &mut kme[..4 * g], &mut e[..4 * g]);
-    a.fill(0.0);
-    kme.fill(0.0);
+    let zero = T::splat(0.0);
+    let GroupWork { a, lower, linv, kme } = work;
+    let (a, lower, linv, kme) = (&mut a[..g * g], &mut lower[..g * g], &mut linv[..g * g], &mut kme[..4 * g]);
+    a.fill(zero);
+    kme.fill(zero);
     // interior block: node t is the second node of sub-element t and the first of t + 1
     for t in 0..parts - 1 {
         for (i, &di) in dofs.iter().enumerate() {
@@ -846,22 +859,33 @@ fn group_data(k: &Mat12, dofs: &[usize], parts: usize, out: &mut Vec<f64>, work:
     if !cholesky_inverse(a, g, lower, linv) {
         return false;
     }
+    out[..g * g].copy_from_slice(linv);
     // E = L^-T L^-1 K_me
+    let e = &mut out[g * g..g * g + 2 * l * g];
     for col in 0..2 * l {
-        let mut w = [0.0; GROUP_MAX];
+        let mut w = [zero; GROUP_MAX];
         for (r, wr) in w[..g].iter_mut().enumerate() {
-            *wr = (0..=r).map(|c| linv[r * g + c] * kme[c * 2 * l + col]).sum();
+            *wr = (0..=r).fold(zero, |s, c| s + linv[r * g + c] * kme[c * 2 * l + col]);
         }
         for r in 0..g {
-            e[r * 2 * l + col] = (r..g).map(|c| linv[c * g + r] * w[c]).sum();
+            e[r * 2 * l + col] = (r..g).fold(zero, |s, c| s + linv[c * g + r] * w[c]);
         }
     }
-    if !e[..g * 2 * l].iter().all(|v| v.is_finite()) {
-        return false;
+    e.iter().all(|v| v.all_finite())
+}
+
+/// One chain's data (see [`Subdivided::block_data`]) for sub-element `sub` and `parts`
+/// sub-elements, one chain at a time; `None` when its interior stiffness is not positive definite.
+fn chain_data_of(sub: &Element, parts: usize) -> Option<Vec<f64>> {
+    let k = sub.local_stiffness();
+    let mut out = vec![0.0; GROUPS.iter().map(|d| group_len(d.len(), parts)).sum()];
+    let (mut work, mut offset) = (GroupWork::new(), 0);
+    for dofs in GROUPS {
+        let end = offset + group_len(dofs.len(), parts);
+        group_data(&k, dofs, parts, &mut out[offset..end], &mut work).then_some(())?;
+        offset = end;
     }
-    out.extend_from_slice(linv);
-    out.extend_from_slice(&e[..g * 2 * l]);
-    true
+    Some(out)
 }
 
 /// Most interior DOFs of one group of a chain (bending: 2 per interior node).
@@ -870,50 +894,44 @@ const GROUP_MAX: usize = 2 * (MAX_SUBDIVISIONS - 1);
 /// Work arrays of [`group_data`] (each group uses the leading `g x g` or `g x 4`), made once per
 /// analysis: clearing fixed-size arrays for the largest group at every member cost more than
 /// the arithmetic.
-struct GroupWork {
-    a: Vec<f64>,
-    lower: Vec<f64>,
-    linv: Vec<f64>,
-    kme: Vec<f64>,
-    e: Vec<f64>,
+struct GroupWork<T> {
+    a: Vec<T>,
+    lower: Vec<T>,
+    linv: Vec<T>,
+    kme: Vec<T>,
 }
 
-impl GroupWork {
+impl<T: Real> GroupWork<T> {
     fn new() -> Self {
-        let square = || vec![0.0; GROUP_MAX * GROUP_MAX];
-        GroupWork {
-            a: square(),
-            lower: square(),
-            linv: square(),
-            kme: vec![0.0; GROUP_MAX * 4],
-            e: vec![0.0; GROUP_MAX * 4],
-        }
+        let square = || vec![T::splat(0.0); GROUP_MAX * GROUP_MAX];
+        GroupWork { a: square(), lower: square(), linv: square(), kme: vec![T::splat(0.0); GROUP_MAX * 4] }
     }
 }
 
 /// `inv = L^-1` (row major) of the Cholesky factor `A = L L^T` of a symmetric `g x g` matrix (row
-/// major), with `lo` (`g x g`) as work; false when `A` is not positive definite.
-fn cholesky_inverse(a: &[f64], g: usize, lo: &mut [f64], inv: &mut [f64]) -> bool {
+/// major), with `lo` (`g x g`) as work; false when `A` is not positive definite (in any lane).
+fn cholesky_inverse<T: Real>(a: &[T], g: usize, lo: &mut [T], inv: &mut [T]) -> bool {
+    let zero = T::splat(0.0);
     for j in 0..g {
-        let d = a[j * g + j] - (0..j).map(|c| lo[j * g + c] * lo[j * g + c]).sum::<f64>();
-        if !(d > 0.0 && d.is_finite()) {
+        let d = a[j * g + j] - (0..j).fold(zero, |s, c| s + lo[j * g + c] * lo[j * g + c]);
+        if !d.all_positive() {
             return false;
         }
         let d = d.sqrt();
         lo[j * g + j] = d;
         for i in j + 1..g {
-            lo[i * g + j] = (a[i * g + j] - (0..j).map(|c| lo[i * g + c] * lo[j * g + c]).sum::<f64>()) / d;
+            lo[i * g + j] = (a[i * g + j] - (0..j).fold(zero, |s, c| s + lo[i * g + c] * lo[j * g + c])) / d;
         }
     }
     // forward substitution, column by column of the identity
-    inv.iter_mut().for_each(|v| *v = 0.0);
+    inv.iter_mut().for_each(|v| *v = zero);
     for col in 0..g {
         for r in col..g {
-            let s: f64 = (col..r).map(|c| lo[r * g + c] * inv[c * g + col]).sum();
-            inv[r * g + col] = ((if r == col { 1.0 } else { 0.0 }) - s) / lo[r * g + r];
+            let s = (col..r).fold(zero, |s, c| s + lo[r * g + c] * inv[c * g + col]);
+            inv[r * g + col] = (T::splat(if r == col { 1.0 } else { 0.0 }) - s) / lo[r * g + r];
         }
     }
-    inv[..g * g].iter().all(|v| v.is_finite())
+    inv[..g * g].iter().all(|v| v.all_finite())
 }
 
 /// A member's end values of `v` (0 for restrained DOFs).
@@ -1485,6 +1503,24 @@ mod tests {
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&dispatched), bits(&alone), "{parts} parts, {torsion:?}");
             assert_eq!(bits(&portable), bits(&alone), "{parts} parts, {torsion:?}");
+        }
+    }
+
+    /// The chains' interior factors, computed four at a time, are bit for bit those of each chain
+    /// alone, and an empty lane holds zeros.
+    #[test]
+    fn interior_factors_four_at_a_time_equal_each_chain_alone() {
+        let (frame, case) = small_frame(5, 4, true);
+        for parts in [2, 3, 8] {
+            let sub = Subdivided::new(&frame, &axial(&case), parts, KgTorsion::Omit).unwrap();
+            for mem in sub.members.iter().filter(|m| m.chain.is_some()) {
+                let alone = chain_data_of(&mem.sub, parts).unwrap();
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&chain_data(&sub, mem.chain.unwrap())), bits(&alone), "{parts} parts");
+            }
+            let last = sub.blocks.len() - 1;
+            assert!(sub.blocks[last].lanes < LANES);
+            assert!(sub.block(last).iter().all(|v| v.0[sub.blocks[last].lanes..].iter().all(|&x| x == 0.0)));
         }
     }
 

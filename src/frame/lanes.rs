@@ -8,20 +8,41 @@
 //! fused multiply-add), so each lane gets exactly the bits the `f64` kernel gives that member,
 //! whatever the vector width the build uses.
 
-use std::ops::{Add, AddAssign, Mul, MulAssign, Sub, SubAssign};
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Sub, SubAssign};
 
 /// A number the member kernels compute with: one member's `f64`, or [`F4`] for four members.
 pub(crate) trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + AddAssign + SubAssign
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + AddAssign + SubAssign
 {
     /// `v` in every lane.
     fn splat(v: f64) -> Self;
+    /// The square root, lane by lane.
+    fn sqrt(self) -> Self;
+    /// Whether every lane is positive and finite.
+    fn all_positive(self) -> bool;
+    /// Whether every lane is finite.
+    fn all_finite(self) -> bool;
 }
 
 impl Real for f64 {
     #[inline(always)]
     fn splat(v: f64) -> f64 {
         v
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> f64 {
+        f64::sqrt(self)
+    }
+
+    #[inline(always)]
+    fn all_positive(self) -> bool {
+        self > 0.0 && self.is_finite()
+    }
+
+    #[inline(always)]
+    fn all_finite(self) -> bool {
+        self.is_finite()
     }
 }
 
@@ -34,6 +55,21 @@ impl Real for F4 {
     #[inline(always)]
     fn splat(v: f64) -> F4 {
         F4([v; 4])
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> F4 {
+        F4(self.0.map(f64::sqrt))
+    }
+
+    #[inline(always)]
+    fn all_positive(self) -> bool {
+        self.0.iter().all(|&v| v.all_positive())
+    }
+
+    #[inline(always)]
+    fn all_finite(self) -> bool {
+        self.0.iter().all(|v| v.is_finite())
     }
 }
 
@@ -60,6 +96,7 @@ macro_rules! lane_op {
 lane_op!(Add, add, AddAssign, add_assign, +);
 lane_op!(Sub, sub, SubAssign, sub_assign, -);
 lane_op!(Mul, mul, MulAssign, mul_assign, *);
+lane_op!(Div, div, DivAssign, div_assign, /);
 
 #[cfg(test)]
 mod tests {
@@ -74,6 +111,8 @@ mod tests {
             (a + b, [1.5 + 0.1, -0.0 + 0.0, f64::NAN, 2e-300]),
             (a - b, [1.5 - 0.1, -0.0 - 0.0, f64::NAN, 0.0]),
             (a * b, [1.5 * 0.1, -0.0 * 0.0, f64::NAN, 1e-300 * 1e-300]),
+            (a / b, [1.5 / 0.1, f64::NAN, f64::NAN, 1.0]),
+            (b.sqrt(), [0.1f64.sqrt(), 0.0, 2.0f64.sqrt(), 1e-300f64.sqrt()]),
         ] {
             for (g, w) in got.0.iter().zip(want) {
                 assert!(g.to_bits() == w.to_bits() || (g.is_nan() && w.is_nan()), "{g} vs {w}");
@@ -84,5 +123,7 @@ mod tests {
         c += b;
         assert_eq!(c.0[0], 1.5 - 0.1 + 0.1);
         assert_eq!(F4::splat(2.0), F4([2.0; 4]));
+        assert!(F4([1.0, 2.0, 3.0, 4.0]).all_positive() && !F4([1.0, 2.0, 0.0, 4.0]).all_positive());
+        assert!(!F4([1.0, f64::INFINITY, 3.0, 4.0]).all_positive() && !F4([1.0, f64::NAN, 3.0, 4.0]).all_finite());
     }
 }
