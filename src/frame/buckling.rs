@@ -342,28 +342,31 @@ impl<'a> Subdivided<'a> {
         self.interior_len() - self.dead_len()
     }
 
+    /// Every row of the compact layout with its row in the full layout, as `(full, compact)`: the
+    /// end DOFs, then each chain's live interior rows (its dead groups come first).
+    fn live_rows(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        let (ne, m, dead) = (self.n_end, self.interior_len(), self.dead_len());
+        let interior = (0..self.n_chains)
+            .flat_map(move |c| (0..self.live_len()).map(move |r| (ne + c * m + dead + r, self.live_row(c, r))));
+        (0..ne).map(|i| (i, i)).chain(interior)
+    }
+
     /// `k` columns of the full layout (stride [`Subdivided::n`]) in the compact one.
     fn compact(&self, full: &[f64], k: usize) -> Vec<f64> {
-        let (n, n_live, ne, dead) = (self.n(), self.n_live(), self.n_end, self.dead_len());
+        let (n, n_live) = (self.n(), self.n_live());
         let mut out = vec![0.0; k * n_live];
         for (column, packed) in full.chunks_exact(n.max(1)).zip(out.chunks_exact_mut(n_live.max(1))).take(k) {
-            packed[..ne].copy_from_slice(&column[..ne]);
-            for (c, chain) in column[ne..].chunks_exact(self.interior_len().max(1)).enumerate() {
-                chain[dead..].iter().enumerate().for_each(|(r, &v)| packed[self.live_row(c, r)] = v);
-            }
+            self.live_rows().for_each(|(f, p)| packed[p] = column[f]);
         }
         out
     }
 
     /// `k` columns of the compact layout in the full one, the dead rows zero.
     fn expand(&self, compact: &[f64], k: usize) -> Vec<f64> {
-        let (n, n_live, ne, dead) = (self.n(), self.n_live(), self.n_end, self.dead_len());
+        let (n, n_live) = (self.n(), self.n_live());
         let mut out = vec![0.0; k * n];
         for (packed, column) in compact.chunks_exact(n_live.max(1)).zip(out.chunks_exact_mut(n.max(1))).take(k) {
-            column[..ne].copy_from_slice(&packed[..ne]);
-            for (c, chain) in column[ne..].chunks_exact_mut(self.interior_len().max(1)).enumerate() {
-                chain[dead..].iter_mut().enumerate().for_each(|(r, v)| *v = packed[self.live_row(c, r)]);
-            }
+            self.live_rows().for_each(|(f, p)| column[f] = packed[p]);
         }
         out
     }
@@ -497,9 +500,11 @@ impl<'a> Subdivided<'a> {
             matmul(target, Accum::Replace, a.transpose(), b, 1.0, Par::Seq);
             out
         };
-        let (h, gram) = (product(ym, zm), product(ym, ym));
+        // Y^T A Y, symmetrised (A is symmetric; the product is to round-off)
+        let h = product(ym, zm);
+        let (h, gram) = ((&h + h.transpose()) * 0.5, product(ym, ym));
         let l_inv = gram.clone().cholesky()?.l().try_inverse()?;
-        let projected = &l_inv * (&h + h.transpose()) * 0.5 * l_inv.transpose();
+        let projected = &l_inv * &h * l_inv.transpose();
         let eig = SymmetricEigen::new((&projected + projected.transpose()) * 0.5);
         let all = l_inv.transpose() * &eig.eigenvectors;
         let mut order: Vec<usize> = (0..k).filter(|&i| eig.eigenvalues[i] > 0.0).collect();
@@ -513,8 +518,7 @@ impl<'a> Subdivided<'a> {
         let residual = (0..kept).fold(0.0f64, |worst, i| {
             let si = s.column(i);
             let form = |m: &DMatrix<f64>| si.dot(&(m * si));
-            let r2 =
-                form(&z_gram) - 2.0 * mu[i] * 0.5 * (form(&h) + form(&h.transpose())) + mu[i] * mu[i] * form(&gram);
+            let r2 = form(&z_gram) - 2.0 * mu[i] * form(&h) + mu[i] * mu[i] * form(&gram);
             // (a NaN stays, so that it fails the acceptance)
             if worst.is_nan() {
                 worst
