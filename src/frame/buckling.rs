@@ -33,7 +33,7 @@
 
 use super::assemble::{DofMap, RESTRAINED};
 use super::element::{
-    rotate_to_global, rotate_to_local, BeamGeometric, Element, GeometricCoefficients, KgTorsion, Mat12,
+    local_stiffness_of, rotate_to_global, rotate_to_local, BeamGeometric, Element, GeometricCoefficients, KgTorsion,
 };
 use super::lanes::{Real, F4};
 use super::model::FrameModel;
@@ -259,6 +259,24 @@ impl<'a> Subdivided<'a> {
     /// # Errors
     /// [`Error::SingularFrame`] at a chain whose interior stiffness is not positive definite.
     fn build_blocks(&mut self) -> Result<()> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above), the only requirement.
+            return unsafe { self.build_blocks_avx2() };
+        }
+        self.build_blocks_portable()
+    }
+
+    /// [`Subdivided::build_blocks`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn build_blocks_avx2(&mut self) -> Result<()> {
+        self.build_blocks_portable()
+    }
+
+    /// [`Subdivided::build_blocks`] in portable code.
+    #[inline(always)]
+    fn build_blocks_portable(&mut self) -> Result<()> {
         let (len, parts) = (self.chain_len(), self.parts);
         let chains: Vec<&MemberChain> = self.members.iter().filter(|m| m.chain.is_some()).collect();
         let mut blocks = Vec::with_capacity(chains.len().div_ceil(LANES));
@@ -267,9 +285,9 @@ impl<'a> Subdivided<'a> {
         let mut work = GroupWork::<F4>::new();
         for (group, out) in chains.chunks(LANES).zip(data.chunks_exact_mut(len.max(1))) {
             // (an empty lane repeats the first chain, and its values are cleared after)
-            let k: [Mat12; LANES] = std::array::from_fn(|l| group.get(l).unwrap_or(&group[0]).sub.local_stiffness());
-            let k: [[F4; 12]; 12] =
-                std::array::from_fn(|r| std::array::from_fn(|c| F4(std::array::from_fn(|l| k[l][r][c]))));
+            let lane = |f: fn(&Element) -> f64| F4(std::array::from_fn(|l| f(&group.get(l).unwrap_or(&group[0]).sub)));
+            let rigidities = [lane(|e| e.ea), lane(|e| e.gj), lane(|e| e.eiy), lane(|e| e.eiz)];
+            let k = local_stiffness_of(lane(|e| e.length), rigidities, false);
             let mut offset = 0;
             for dofs in GROUPS {
                 let end = offset + group_len(dofs.len(), parts);
@@ -384,13 +402,13 @@ impl<'a> Subdivided<'a> {
     /// `Z = W^-1 Z` in place for the `p` columns of the column-major `n x p` block `z`, the
     /// interior rows of `z` global node values (6 per interior node, chain by chain), those of the
     /// result in group coordinates: `z_m <- L_g^-1 P R z_m`, `z_e <- L_S^-1 (z_e - K_em K_mm^-1 z_m)`.
-    fn w_inv(&self, z: &mut [f64], p: usize) {
+    fn w_inv(&self, factor: &impl HalfSolve, z: &mut [f64], p: usize) {
         let (n, ne) = (self.n(), self.n_end);
         if n == 0 {
             return;
         }
         with_subdivisions!(self.parts, S => self.w_inv_chains::<S>(z, p));
-        self.frame.factor.half_solve_block(z, ne, p, n);
+        factor.half_solve_block(z, ne, p, n);
     }
 
     /// The chain part of [`Subdivided::w_inv`] for `S = parts`: per chain (four at a time, see
@@ -827,6 +845,7 @@ fn lower_mat_vec<T: Real>(lower: &[T], g: usize, x: &[T], y: &mut [T]) {
 /// Appends one DOF group's `L^-1` and `E = K_mm^-1 K_me` (see [`Subdivided::block_data`]) for a
 /// chain of `parts` sub-elements with local stiffness `k`; false when the group's interior
 /// stiffness is not positive definite.
+#[inline(always)]
 fn group_data<T: Real>(
     k: &[[T; 12]; 12],
     dofs: &[usize],
@@ -914,6 +933,7 @@ impl<T: Real> GroupWork<T> {
 
 /// `inv = L^-1` (row major) of the Cholesky factor `A = L L^T` of a symmetric `g x g` matrix (row
 /// major), with `lo` (`g x g`) as work; false when `A` is not positive definite (in any lane).
+#[inline(always)]
 fn cholesky_inverse<T: Real>(a: &[T], g: usize, lo: &mut [T], inv: &mut [T]) -> bool {
     let zero = T::splat(0.0);
     for j in 0..g {
@@ -975,13 +995,13 @@ impl PreparedFrame {
         let axial: Vec<f64> = static_result.member_forces.iter().map(|f| f[6]).collect();
         let sub = Subdivided::new(self, &axial, opts.subdivisions, opts.torsion)?;
         let n = sub.n();
-        // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric
-        // form), without its null-space rows
-        let mut start = start_vector(n);
-        sub.w_inv(&mut start, 1);
-        let start = sub.compact(&start, 1);
         let values = self.factor.to_single();
         let single = SingleFactor { factor: &self.factor, values: &values };
+        // start: W^-1 p for a fixed pseudo-random p (the K-normalised K^-1 p of the unsymmetric
+        // form; any start vector will do, so the rounded factor's), without its null-space rows
+        let mut start = start_vector(n);
+        sub.w_inv(&single, &mut start, 1);
+        let start = sub.compact(&start, 1);
         let pairs = sub.eigenpairs(&single, start, opts.modes)?;
         let (result, steps, any_positive) = (pairs.refined, pairs.steps, pairs.any_positive);
         let n_interior = sub.n_chains * (opts.subdivisions - 1);
@@ -1552,7 +1572,7 @@ mod tests {
     /// The compact start vector of a small grid's subdivided model.
     fn start_of(sub: &Subdivided) -> Vec<f64> {
         let mut start = start_vector(sub.n());
-        sub.w_inv(&mut start, 1);
+        sub.w_inv(&sub.frame.factor, &mut start, 1);
         sub.compact(&start, 1)
     }
 

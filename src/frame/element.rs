@@ -115,24 +115,7 @@ impl Element {
 
     /// Elastic stiffness in local axes (N, m, rad).
     pub fn local_stiffness(&self) -> Mat12 {
-        let l = self.length;
-        let mut k = [[0.0; 12]; 12];
-        let ax = self.ea / l;
-        set_sym(&mut k, 0, 0, ax);
-        set_sym(&mut k, 6, 6, ax);
-        set_sym(&mut k, 0, 6, -ax);
-        if self.truss {
-            return k;
-        }
-        let t = self.gj / l;
-        set_sym(&mut k, 3, 3, t);
-        set_sym(&mut k, 9, 9, t);
-        set_sym(&mut k, 3, 9, -t);
-        // x-y plane: v (1, 7) and rz (5, 11), EIz.
-        bending(&mut k, [1, 5, 7, 11], self.eiz, l, 1.0);
-        // x-z plane: w (2, 8) and ry (4, 10), EIy; ry = -dw/dx flips the coupling signs.
-        bending(&mut k, [2, 4, 8, 10], self.eiy, l, -1.0);
-        k
+        local_stiffness_of(self.length, [self.ea, self.gj, self.eiy, self.eiz], self.truss)
     }
 
     /// Elastic stiffness in global axes.
@@ -357,24 +340,51 @@ impl<T: Real> BeamGeometric<T> {
 }
 
 /// `k[r][c] = k[c][r] = v`.
-fn set_sym(k: &mut Mat12, r: usize, c: usize, v: f64) {
+fn set_sym<T: Copy>(k: &mut [[T; 12]; 12], r: usize, c: usize, v: T) {
     k[r][c] = v;
     k[c][r] = v;
 }
 
+/// The elastic stiffness in local axes (N, m, rad) of a member of length `l` with rigidities
+/// `[EA, GJ, EIy, EIz]`, axial terms only for a pin-ended bar (`truss`). Generic over [`Real`] so
+/// that four members' matrices come side by side in lanes, each lane with the bits of its
+/// [`Element::local_stiffness`].
+#[inline(always)]
+pub(crate) fn local_stiffness_of<T: Real>(l: T, [ea, gj, eiy, eiz]: [T; 4], truss: bool) -> [[T; 12]; 12] {
+    let mut k = [[T::splat(0.0); 12]; 12];
+    let ax = ea / l;
+    set_sym(&mut k, 0, 0, ax);
+    set_sym(&mut k, 6, 6, ax);
+    set_sym(&mut k, 0, 6, -ax);
+    if truss {
+        return k;
+    }
+    let t = gj / l;
+    set_sym(&mut k, 3, 3, t);
+    set_sym(&mut k, 9, 9, t);
+    set_sym(&mut k, 3, 9, -t);
+    // x-y plane: v (1, 7) and rz (5, 11), EIz.
+    bending(&mut k, [1, 5, 7, 11], eiz, l, 1.0);
+    // x-z plane: w (2, 8) and ry (4, 10), EIy; ry = -dw/dx flips the coupling signs.
+    bending(&mut k, [2, 4, 8, 10], eiy, l, -1.0);
+    k
+}
+
 /// The 4x4 bending block on DOFs `[t1, r1, t2, r2]`; `sign` = +1 for the x-y plane, -1 for x-z.
-fn bending(k: &mut Mat12, d: [usize; 4], ei: f64, l: f64, sign: f64) {
-    let (a, b, c, e) = (12.0 * ei / l.powi(3), 6.0 * ei / (l * l), 4.0 * ei / l, 2.0 * ei / l);
+#[inline(always)]
+fn bending<T: Real>(k: &mut [[T; 12]; 12], d: [usize; 4], ei: T, l: T, sign: f64) {
+    let c = |v: f64| T::splat(v);
+    let (a, b, cc, e) = (c(12.0) * ei / (l * l * l), c(6.0) * ei / (l * l), c(4.0) * ei / l, c(2.0) * ei / l);
     set_sym(k, d[0], d[0], a);
     set_sym(k, d[2], d[2], a);
     set_sym(k, d[0], d[2], -a);
-    set_sym(k, d[1], d[1], c);
-    set_sym(k, d[3], d[3], c);
+    set_sym(k, d[1], d[1], cc);
+    set_sym(k, d[3], d[3], cc);
     set_sym(k, d[1], d[3], e);
-    set_sym(k, d[0], d[1], sign * b);
-    set_sym(k, d[0], d[3], sign * b);
-    set_sym(k, d[2], d[1], -sign * b);
-    set_sym(k, d[2], d[3], -sign * b);
+    set_sym(k, d[0], d[1], c(sign) * b);
+    set_sym(k, d[0], d[3], c(sign) * b);
+    set_sym(k, d[2], d[1], c(-sign) * b);
+    set_sym(k, d[2], d[3], c(-sign) * b);
 }
 
 /// Adds `coef * a b^T` to the 3x3 block at (`r0`, `c0`).

@@ -8,11 +8,18 @@
 //! fused multiply-add), so each lane gets exactly the bits the `f64` kernel gives that member,
 //! whatever the vector width the build uses.
 
-use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Sub, SubAssign};
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A number the member kernels compute with: one member's `f64`, or [`F4`] for four members.
 pub(crate) trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + AddAssign + SubAssign
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
 {
     /// `v` in every lane.
     fn splat(v: f64) -> Self;
@@ -91,6 +98,14 @@ macro_rules! lane_op {
             }
         }
     };
+}
+
+impl Neg for F4 {
+    type Output = F4;
+    #[inline(always)]
+    fn neg(self) -> F4 {
+        F4(self.0.map(|v| -v))
+    }
 }
 
 lane_op!(Add, add, AddAssign, add_assign, +);
