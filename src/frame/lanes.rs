@@ -128,6 +128,7 @@ mod tests {
             (a * b, [1.5 * 0.1, -0.0 * 0.0, f64::NAN, 1e-300 * 1e-300]),
             (a / b, [1.5 / 0.1, f64::NAN, f64::NAN, 1.0]),
             (b.sqrt(), [0.1f64.sqrt(), 0.0, 2.0f64.sqrt(), 1e-300f64.sqrt()]),
+            (-a, [-1.5, 0.0, f64::NAN, -1e-300]),
         ] {
             for (g, w) in got.0.iter().zip(want) {
                 assert!(g.to_bits() == w.to_bits() || (g.is_nan() && w.is_nan()), "{g} vs {w}");
