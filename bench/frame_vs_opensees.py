@@ -9,8 +9,10 @@ computes U = 1/2 F.u and compares it with shellgrid's U (bar: 1e-6 relative), an
 ratio of OpenSeesPy (model build + solve + energy) to shellgrid's library call (mesh -> frame model,
 assembly, factorisation, solve, energies, member forces; the `seconds_static` field, fastest of N).
 
-Cases: the built-in case-study roof (mm, its six support points) and a generated ~2,000-node
-parabolic dome grid on a 30 m x 30 m plan (m, auto:6 supports).
+Cases: the built-in case-study roof (mm, its six support points) and generated parabolic dome grids
+on a 30 m x 30 m plan (m, auto:6 supports): 27 x 27 nodes (about 2,000 members, the size of the
+issue's OpenSees reference figure of 40-45 ms for about 1,800 members) and 45 x 45 (about 2,000
+nodes).
 
 Setup:  pip install openseespy numpy
         openseespy's Linux wheel needs libblas.so.3: apt-get install -y libblas3 (the script tries it)
@@ -116,10 +118,12 @@ def main():
     ops = import_opensees()
     ok = True
     with tempfile.TemporaryDirectory() as tmp:
-        dome = os.path.join(tmp, "dome2025.obj")
+        dome, small = os.path.join(tmp, "dome2025.obj"), os.path.join(tmp, "dome729.obj")
         write_dome_grid(dome)
+        write_dome_grid(small, n=27)
         cases = [
             ("case-study", ["--builtin", "case-study"]),
+            ("dome 27x27 (729 nodes)", [small, "--units", "m", "--supports", "auto:6"]),
             ("dome 45x45 (2025 nodes)", [dome, "--units", "m", "--supports", "auto:6"]),
         ]
         print(f"{'case':26} {'nodes':>6} {'members':>7} {'U shellgrid (J)':>18} {'U OpenSees (J)':>18} "
