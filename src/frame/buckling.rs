@@ -259,24 +259,6 @@ impl<'a> Subdivided<'a> {
     /// # Errors
     /// [`Error::SingularFrame`] at a chain whose interior stiffness is not positive definite.
     fn build_blocks(&mut self) -> Result<()> {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2 (checked just above), the only requirement.
-            return unsafe { self.build_blocks_avx2() };
-        }
-        self.build_blocks_portable()
-    }
-
-    /// [`Subdivided::build_blocks`] compiled for AVX2.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn build_blocks_avx2(&mut self) -> Result<()> {
-        self.build_blocks_portable()
-    }
-
-    /// [`Subdivided::build_blocks`] in portable code.
-    #[inline(always)]
-    fn build_blocks_portable(&mut self) -> Result<()> {
         let (len, parts) = (self.chain_len(), self.parts);
         let chains: Vec<&MemberChain> = self.members.iter().filter(|m| m.chain.is_some()).collect();
         let mut blocks = Vec::with_capacity(chains.len().div_ceil(LANES));
@@ -845,7 +827,6 @@ fn lower_mat_vec<T: Real>(lower: &[T], g: usize, x: &[T], y: &mut [T]) {
 /// Appends one DOF group's `L^-1` and `E = K_mm^-1 K_me` (see [`Subdivided::block_data`]) for a
 /// chain of `parts` sub-elements with local stiffness `k`; false when the group's interior
 /// stiffness is not positive definite.
-#[inline(always)]
 fn group_data<T: Real>(
     k: &[[T; 12]; 12],
     dofs: &[usize],
@@ -933,7 +914,6 @@ impl<T: Real> GroupWork<T> {
 
 /// `inv = L^-1` (row major) of the Cholesky factor `A = L L^T` of a symmetric `g x g` matrix (row
 /// major), with `lo` (`g x g`) as work; false when `A` is not positive definite (in any lane).
-#[inline(always)]
 fn cholesky_inverse<T: Real>(a: &[T], g: usize, lo: &mut [T], inv: &mut [T]) -> bool {
     let zero = T::splat(0.0);
     for j in 0..g {

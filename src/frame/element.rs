@@ -373,18 +373,18 @@ pub(crate) fn local_stiffness_of<T: Real>(l: T, [ea, gj, eiy, eiz]: [T; 4], trus
 /// The 4x4 bending block on DOFs `[t1, r1, t2, r2]`; `sign` = +1 for the x-y plane, -1 for x-z.
 #[inline(always)]
 fn bending<T: Real>(k: &mut [[T; 12]; 12], d: [usize; 4], ei: T, l: T, sign: f64) {
-    let c = |v: f64| T::splat(v);
-    let (a, b, cc, e) = (c(12.0) * ei / (l * l * l), c(6.0) * ei / (l * l), c(4.0) * ei / l, c(2.0) * ei / l);
+    let s = |v: f64| T::splat(v);
+    let (a, b, c, e) = (s(12.0) * ei / (l * l * l), s(6.0) * ei / (l * l), s(4.0) * ei / l, s(2.0) * ei / l);
     set_sym(k, d[0], d[0], a);
     set_sym(k, d[2], d[2], a);
     set_sym(k, d[0], d[2], -a);
-    set_sym(k, d[1], d[1], cc);
-    set_sym(k, d[3], d[3], cc);
+    set_sym(k, d[1], d[1], c);
+    set_sym(k, d[3], d[3], c);
     set_sym(k, d[1], d[3], e);
-    set_sym(k, d[0], d[1], c(sign) * b);
-    set_sym(k, d[0], d[3], c(sign) * b);
-    set_sym(k, d[2], d[1], c(-sign) * b);
-    set_sym(k, d[2], d[3], c(-sign) * b);
+    set_sym(k, d[0], d[1], s(sign) * b);
+    set_sym(k, d[0], d[3], s(sign) * b);
+    set_sym(k, d[2], d[1], s(-sign) * b);
+    set_sym(k, d[2], d[3], s(-sign) * b);
 }
 
 /// Adds `coef * a b^T` to the 3x3 block at (`r0`, `c0`).
