@@ -458,9 +458,9 @@ impl<'a> Subdivided<'a> {
     ///
     /// # Errors
     /// [`Error::BucklingNotConverged`] when the exact run's Ritz vectors are linearly dependent.
-    fn eigenpairs(&self, approximate: &impl HalfSolve, start: Vec<f64>, wanted: usize) -> Result<Eigenpairs> {
+    fn eigenpairs(&self, approximate: &impl HalfSolve, start: &[f64], wanted: usize) -> Result<Eigenpairs> {
         let mut ends = vec![0.0; self.n_end];
-        let ritz = lanczos(start.clone(), |x: &[f64], y: &mut [f64]| self.apply(approximate, x, y, &mut ends), wanted);
+        let ritz = lanczos(start, |x: &[f64], y: &mut [f64]| self.apply(approximate, x, y, &mut ends), wanted);
         if let Some(refined) = self.rayleigh_ritz(&ritz).filter(|r| r.residual <= REFINED_TOLERANCE) {
             return Ok(Eigenpairs { refined, steps: ritz.steps, any_positive: ritz.any_positive });
         }
@@ -519,16 +519,11 @@ impl<'a> Subdivided<'a> {
             let si = s.column(i);
             let form = |m: &DMatrix<f64>| si.dot(&(m * si));
             let r2 = form(&z_gram) - 2.0 * mu[i] * form(&h) + mu[i] * mu[i] * form(&gram);
-            // (a NaN stays, so that it fails the acceptance)
-            if worst.is_nan() {
-                worst
+            // (a NaN stays, so that it fails the acceptance; `max` alone would drop it)
+            if worst.is_nan() || r2.is_nan() {
+                f64::NAN
             } else {
-                let r = r2.max(0.0).sqrt() / mu[i];
-                if r2.is_nan() {
-                    f64::NAN
-                } else {
-                    worst.max(r)
-                }
+                worst.max(r2.max(0.0).sqrt() / mu[i])
             }
         });
         let mut shapes = vec![0.0; n * kept];
@@ -584,8 +579,8 @@ impl<'a> Subdivided<'a> {
     fn member_pass_for<const S: usize>(&self, x: &[f64], y: &mut [f64], ve: &[f64]) {
         let (ne, dead, m) = (self.n_end, self.dead_groups, self.live_len());
         let (ye, ym) = y.split_at_mut(ne);
-        let mut rows = [F4::default(); MAX_LIVE];
-        let mut out = [F4::default(); MAX_LIVE];
+        let mut rows = [F4::default(); MAX_INTERIOR];
+        let mut out = [F4::default(); MAX_INTERIOR];
         let mut work = ChainWork::new();
         // (no blocks when m = 0: one sub-element per member)
         for (b, (block, xb)) in self.blocks.iter().zip(x[ne..].chunks_exact((LANES * m).max(1))).enumerate() {
@@ -647,11 +642,8 @@ fn lanes_of(chains: &[f64], m: usize) -> [F4; MAX_INTERIOR] {
     rows
 }
 
-/// Most interior DOFs of a chain.
+/// Most interior DOFs (and so live interior rows) of a chain.
 const MAX_INTERIOR: usize = 6 * (MAX_SUBDIVISIONS - 1);
-
-/// Most live interior rows of a chain.
-const MAX_LIVE: usize = 6 * (MAX_SUBDIVISIONS - 1);
 
 /// One chain's part of the member pass: from the local end displacements `u` and the chain's
 /// interior rows `xm` of `x`, its interior rows `ym` of `W^-1 G W^-T x` and the local end forces
@@ -982,7 +974,7 @@ impl PreparedFrame {
         let mut start = start_vector(n);
         sub.w_inv(&single, &mut start, 1);
         let start = sub.compact(&start, 1);
-        let pairs = sub.eigenpairs(&single, start, opts.modes)?;
+        let pairs = sub.eigenpairs(&single, &start, opts.modes)?;
         let (result, steps, any_positive) = (pairs.refined, pairs.steps, pairs.any_positive);
         let n_interior = sub.n_chains * (opts.subdivisions - 1);
         let shapes: Vec<Vec<[f64; 6]>> = result
@@ -1193,10 +1185,10 @@ fn start_vector(n: usize) -> Vec<f64> {
 /// Ritz values as accurate as full reorthogonalisation does (Simon's main result); on the
 /// case-study grid and mesh and a 2,025-node grid the largest `|q_a . q_b|` stays near 1e-10, with
 /// 4 to 8 reorthogonalisations in 34 to 41 steps.
-fn lanczos(start: Vec<f64>, mut apply: impl FnMut(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
+fn lanczos(start: &[f64], mut apply: impl FnMut(&[f64], &mut [f64]), wanted: usize) -> Lanczos {
     let n = start.len();
     let mut out = Lanczos { mu: vec![], vectors: vec![], steps: 0, any_positive: false };
-    let start_norm = dot(&start, &start).sqrt();
+    let start_norm = dot(start, start).sqrt();
     if wanted == 0 || n == 0 || start_norm.is_nan() || start_norm <= 0.0 {
         return out;
     }
@@ -1330,7 +1322,7 @@ mod tests {
     fn run(a: &DMatrix<f64>, wanted: usize) -> Lanczos {
         let n = a.nrows();
         lanczos(
-            start_vector(n),
+            &start_vector(n),
             |x: &[f64], y: &mut [f64]| {
                 let x = DMatrix::from_column_slice(n, 1, x);
                 y.copy_from_slice((a * x).as_slice());
@@ -1563,7 +1555,7 @@ mod tests {
         let (frame, case) = small_frame(7, 6, false);
         let sub = Subdivided::new(&frame, &axial(&case), 2, KgTorsion::Omit).unwrap();
         let mut ends = vec![0.0; sub.n_end];
-        let ritz = lanczos(start_of(&sub), |x, y| sub.apply(&frame.factor, x, y, &mut ends), 4);
+        let ritz = lanczos(&start_of(&sub), |x, y| sub.apply(&frame.factor, x, y, &mut ends), 4);
         let (k, n, n_live) = (ritz.mu.len(), sub.n(), sub.n_live());
         assert_eq!(k, 4);
         let refined = sub.rayleigh_ritz(&ritz).unwrap();
@@ -1597,10 +1589,10 @@ mod tests {
     fn the_rounded_factor_gives_the_exact_pairs_and_a_coarse_one_falls_back() {
         let (frame, case) = small_frame(7, 6, false);
         let sub = Subdivided::new(&frame, &axial(&case), 2, KgTorsion::Omit).unwrap();
-        let exact = sub.eigenpairs(&frame.factor, start_of(&sub), 4).unwrap();
+        let exact = sub.eigenpairs(&frame.factor, &start_of(&sub), 4).unwrap();
         let values = frame.factor.to_single();
         let rounded = SingleFactor { factor: &frame.factor, values: &values };
-        let single = sub.eigenpairs(&rounded, start_of(&sub), 4).unwrap();
+        let single = sub.eigenpairs(&rounded, &start_of(&sub), 4).unwrap();
         assert_eq!(single.refined.mu.len(), 4);
         for (a, b) in single.refined.mu.iter().zip(&exact.refined.mu) {
             assert!((a - b).abs() <= 1e-10 * b, "{:?} vs {:?}", single.refined.mu, exact.refined.mu);
@@ -1611,7 +1603,7 @@ mod tests {
         let noise = start_vector(values.len());
         let coarse: Vec<f32> = values.iter().zip(noise).map(|(v, r)| v * (1.0 + 0.04 * r as f32)).collect();
         let coarse = SingleFactor { factor: &frame.factor, values: &coarse };
-        let fallback = sub.eigenpairs(&coarse, start_of(&sub), 4).unwrap();
+        let fallback = sub.eigenpairs(&coarse, &start_of(&sub), 4).unwrap();
         assert_eq!(fallback.refined.mu, exact.refined.mu);
         assert_eq!(fallback.refined.shapes, exact.refined.shapes);
         assert!(fallback.steps > exact.steps);
