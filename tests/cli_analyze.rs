@@ -53,6 +53,50 @@ fn analyze_builtin_reports_json_and_exports_the_fe_model() {
 }
 
 #[test]
+fn analyze_takes_several_load_cases_point_loads_and_given_section_properties() {
+    let s = shellgrid::surfaces::builtin_cached("case-study").unwrap();
+    let p = s.mesh.positions[500];
+    let at = format!("{},{},{}", p.x, p.y, p.z);
+    let json = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec!["analyze", "--builtin", "case-study", "--json"];
+        args.extend_from_slice(extra);
+        let out = shellgrid(&args);
+        assert!(out.status.success(), "{extra:?}: {}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let point = format!("point@{at}:0,0,-20");
+    let r = json(&["--load-case", "snow:0.8,plan", "--load-case", "point:0", "--point-load", &point]);
+    let cases = r["cases"].as_array().unwrap();
+    let names: Vec<&str> = cases.iter().map(|c| c["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["area", "snow", "point"]);
+    assert_eq!(r["strain_energy_J"], cases[0]["strain_energy_J"], "the first case at the top level");
+    // 20 kN on the point case only, at node 500
+    assert_eq!(cases[2]["applied_resultant"][2].as_f64().unwrap(), -2e4);
+    assert_eq!(r["point_loads"][0]["node"], 500);
+    assert_eq!(r["point_loads"][0]["case"], 2);
+    // snow on the plan at 0.8 kN/m2: between 0.8 and 1.0 times the surface case's load
+    let (area, snow) =
+        (cases[0]["applied_resultant"][2].as_f64().unwrap(), cases[1]["applied_resultant"][2].as_f64().unwrap());
+    assert!(snow / area > 0.7 && snow / area < 0.8, "{snow} / {area}");
+
+    // the default section given by its properties gives the same strain energy
+    let props = shellgrid::frame::Section::default().properties().unwrap();
+    let given = shellgrid::frame::Section::Given(props).label();
+    let by_dims = json(&[]);
+    let by_props = json(&["--section", &given]);
+    assert_eq!(by_props["strain_energy_J"], by_dims["strain_energy_J"]);
+    assert_eq!(by_props["section"].as_str().unwrap(), given);
+
+    // buckling of a chosen case: twice the load, half the factor
+    let twice = json(&["--load-case", "twice:2", "--buckling", "1", "--buckling-case", "twice"]);
+    let once = json(&["--buckling", "1"]);
+    let (f2, f1) =
+        (twice["buckling"]["factors"][0].as_f64().unwrap(), once["buckling"]["factors"][0].as_f64().unwrap());
+    assert!((2.0 * f2 - f1).abs() < 1e-8 * f1, "{f2} vs {f1}");
+    assert_eq!(twice["buckling"]["load_case"], "twice");
+}
+
+#[test]
 fn analyze_errors_exit_with_code_2_and_a_message() {
     for args in [
         &["analyze", "--builtin", "case-study", "--section", "H0x1x1x1"][..],
@@ -61,6 +105,13 @@ fn analyze_errors_exit_with_code_2_and_a_message() {
         &["analyze", "--builtin", "case-study", "--load", "NaN"],
         &["analyze", "--builtin", "case-study", "--units", "furlong"],
         &["analyze", "/nonexistent/grid.obj"],
+        &["analyze", "--builtin", "case-study", "--load-case", "snow"],
+        &["analyze", "--builtin", "case-study", "--load-case", "area:2"],
+        &["analyze", "--builtin", "case-study", "--point-load", "0,0,0:0,0,-1"],
+        &["analyze", "--builtin", "case-study", "--point-load", "wind@0,0,0:0,0,-1"],
+        &["analyze", "--builtin", "case-study", "--point-load", "0,0:0,0,-1"],
+        &["analyze", "--builtin", "case-study", "--buckling", "1", "--buckling-case", "3"],
+        &["analyze", "--builtin", "case-study", "--section", "A=1e-3,Iy=1e-6"],
     ] {
         let out = shellgrid(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");

@@ -2,8 +2,8 @@
 
 use shellgrid::frame::{
     analyze, analyze_frame, build_frame_model, export_fe_model, BucklingOptions, FrameModel, GridLoadCase, KgTorsion,
-    LoadCase, Material, Member, NodalLoad, PreparedFrame, Section, SectionProperties, StructureOptions, Support,
-    SupportKind, SupportSpec,
+    LoadCase, Material, Member, NodalLoad, PlacedPointLoad, PointLoad, PreparedFrame, Section, SectionProperties,
+    StructureOptions, Support, SupportKind, SupportSpec,
 };
 use shellgrid::{surfaces, Error, TriMesh};
 use std::f64::consts::PI;
@@ -257,6 +257,37 @@ fn case_study_options() -> (&'static TriMesh, StructureOptions) {
         ..Default::default()
     };
     (&s.mesh, opts)
+}
+
+#[test]
+fn point_loads_snap_to_nodes_and_superpose_with_the_area_load() {
+    let (mesh, mut opts) = case_study_options();
+    let node = 500usize;
+    let p = mesh.positions[node];
+    // 20 kN down and a 3 kN m moment about x, 1 mm (model units) off the node
+    let point = PointLoad { point: [p.x + 1.0, p.y, p.z], load: [0.0, 0.0, -2e4, 3e3, 0.0, 0.0] };
+    let point_only =
+        GridLoadCase { name: "point".into(), area_load_kn_m2: 0.0, point_loads: vec![point], ..Default::default() };
+    let both = GridLoadCase { name: "both".into(), point_loads: vec![point], ..Default::default() };
+    opts.load_cases.extend([point_only, both]);
+    let r = analyze(mesh, &opts).unwrap();
+    let placed = PlacedPointLoad { case: 1, index: 0, node: node as u32, requested: point.point, snap_distance: 1.0 };
+    assert_eq!(r.point_loads, vec![placed, PlacedPointLoad { case: 2, ..placed }]);
+    let (area, alone, sum) = (&r.cases[0], &r.cases[1], &r.cases[2]);
+    assert_eq!(alone.applied_resultant[2], -2e4);
+    let scale = sum.displacements.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    for n in 0..mesh.n_vertices() {
+        for k in 0..6 {
+            let superposed = area.displacements[n][k] + alone.displacements[n][k];
+            assert!((sum.displacements[n][k] - superposed).abs() < 1e-11 * scale, "node {n} dof {k}");
+        }
+    }
+    // the work of the point load alone: U = 1/2 (F . u + M . theta) at its node
+    let u = alone.displacements[node];
+    assert!(rel(alone.strain_energy_j, 0.5 * (-2e4 * u[2] + 3e3 * u[3])) < 1e-12);
+    // farther than the snap tolerance (the mean member length, about 1,000 mm)
+    opts.load_cases[1].point_loads[0].point[2] += 5e3;
+    assert!(matches!(analyze(mesh, &opts), Err(Error::FrameLoad { case: 1, index: 0, .. })));
 }
 
 #[test]

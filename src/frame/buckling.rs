@@ -82,6 +82,8 @@ pub struct BucklingResult {
     pub modes: Vec<Vec<[f64; 6]>>,
     /// Whether every requested mode converged.
     pub converged: bool,
+    /// Name of the load case whose axial forces built Kg.
+    pub load_case: String,
     /// Elements per member used.
     pub subdivisions: usize,
     /// Torsional term treatment used.
@@ -990,6 +992,7 @@ impl PreparedFrame {
             converged: factors.len() == opts.modes || !any_positive,
             factors,
             modes: shapes,
+            load_case: static_result.name.clone(),
             subdivisions: opts.subdivisions,
             torsion: opts.torsion,
             n_dofs: n,

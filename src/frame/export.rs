@@ -76,7 +76,8 @@ pub fn export_fe_model(result: &FrameResult, model_unit_m: f64) -> Result<Value>
         })
         .collect();
     let buckling = result.buckling.as_ref().map(|b| {
-        json!({"factors": b.factors, "subdivisions": b.subdivisions, "torsion": b.torsion, "converged": b.converged})
+        json!({"factors": b.factors, "load_case": b.load_case, "subdivisions": b.subdivisions, "torsion": b.torsion,
+               "converged": b.converged})
     });
     Ok(json!({
         "format": "shellgrid-fe-model",
@@ -133,8 +134,9 @@ pub fn report_json(result: &FrameResult) -> Value {
         "strain_energy_J": result.strain_energy_j(),
         "cases": cases,
         "supports": result.supports,
+        "point_loads": result.point_loads,
         "buckling": result.buckling.as_ref().map(|b| json!({
-            "factors": b.factors, "converged": b.converged, "subdivisions": b.subdivisions,
+            "factors": b.factors, "converged": b.converged, "load_case": b.load_case, "subdivisions": b.subdivisions,
             "torsion": b.torsion, "dofs": b.n_dofs, "lanczos_steps": b.lanczos_steps})),
     })
 }

@@ -38,6 +38,7 @@ mod trisolve;
 pub use buckling::{BucklingOptions, BucklingResult};
 pub use element::KgTorsion;
 pub use export::{export_fe_model, report_json, write_fe_model};
+pub use loads::{PlacedPointLoad, PointLoad};
 pub use material::Material;
 pub use model::{FrameModel, LoadCase, Member, NodalLoad, Support};
 pub use section::{Section, SectionProperties};
@@ -61,12 +62,22 @@ pub struct GridLoadCase {
     pub self_weight: bool,
     /// Extra nodal loads (node = mesh vertex), N and N m, global axes.
     pub nodal: Vec<NodalLoad>,
+    /// Loads at points, each applied at the node nearest to it (within the snap tolerance,
+    /// [`StructureOptions::support_tolerance`]).
+    pub point_loads: Vec<PointLoad>,
 }
 
 impl Default for GridLoadCase {
     /// 1.0 kN/m2 on the surface area, no self-weight (the paper's case study).
     fn default() -> Self {
-        GridLoadCase { name: "area".into(), area_load_kn_m2: 1.0, on_plan: false, self_weight: false, nodal: vec![] }
+        GridLoadCase {
+            name: "area".into(),
+            area_load_kn_m2: 1.0,
+            on_plan: false,
+            self_weight: false,
+            nodal: vec![],
+            point_loads: vec![],
+        }
     }
 }
 
@@ -85,7 +96,8 @@ pub struct StructureOptions {
     pub supports: SupportSpec,
     /// Hinged or fixed supports.
     pub support_kind: SupportKind,
-    /// Largest snap distance of given support points, model units (`None`: the mean member length).
+    /// Largest snap distance of given support points and of point loads, model units (`None`: the
+    /// mean member length).
     pub support_tolerance: Option<f64>,
     /// Web vector per member (same order as [`TriMesh::edges`]); `None` = the surface normal.
     pub member_normals: Option<Vec<Vector>>,
@@ -126,6 +138,8 @@ pub struct FrameResult {
     pub buckling: Option<BucklingResult>,
     /// The supports as placed on the mesh (empty for [`analyze_frame`]).
     pub supports: Vec<PlacedSupport>,
+    /// The point loads as placed on the mesh, case by case (empty for [`analyze_frame`]).
+    pub point_loads: Vec<PlacedPointLoad>,
     /// The analysed model (SI), e.g. for [`export_fe_model`].
     #[serde(skip)]
     pub model: FrameModel,
@@ -167,17 +181,28 @@ pub fn analyze_frame(model: &FrameModel, buckling: &BucklingOptions) -> Result<F
         cases,
         buckling,
         supports: vec![],
+        point_loads: vec![],
         model: model.clone(),
     })
 }
 
+/// Where the supports and point loads of [`StructureOptions`] went on a grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Placement {
+    /// The supports.
+    pub supports: Vec<PlacedSupport>,
+    /// The point loads, case by case.
+    pub point_loads: Vec<PlacedPointLoad>,
+}
+
 /// Builds the frame model of a triangle-mesh grid: nodes = vertices (in metres), members = unique
-/// edges, web vectors, supports and loads from `opts`. Returns the model and the placed supports.
+/// edges, web vectors, supports and loads from `opts`. Returns the model and where the supports
+/// and point loads went.
 ///
 /// # Errors
 /// Mesh errors, [`Error::InvalidArgument`] for a bad `model_unit_m` or `member_normals` length,
 /// support and load errors.
-pub fn build_frame_model(mesh: &TriMesh, opts: &StructureOptions) -> Result<(FrameModel, Vec<PlacedSupport>)> {
+pub fn build_frame_model(mesh: &TriMesh, opts: &StructureOptions) -> Result<(FrameModel, Placement)> {
     let unit = crate::error::ensure_positive("model_unit_m", opts.model_unit_m)?;
     let (_, topology) = mesh.validate_with_topology()?;
     opts.section.properties()?;
@@ -244,15 +269,19 @@ pub fn build_frame_model(mesh: &TriMesh, opts: &StructureOptions) -> Result<(Fra
     if opts.load_cases.is_empty() {
         return Err(Error::invalid("load_cases", "give at least one load case"));
     }
+    let mut point_loads = Vec::new();
     for (c, lc) in opts.load_cases.iter().enumerate() {
         let mut loads = loads::area_loads(mesh, unit, lc.area_load_kn_m2, lc.on_plan, c)?;
         if lc.self_weight {
             loads.extend(model.self_weight_loads()?);
         }
         loads.extend(lc.nodal.iter().copied());
+        let (at_nodes, placed_loads) = loads::place_point_loads(mesh, &lc.point_loads, c, tolerance)?;
+        loads.extend(at_nodes);
+        point_loads.extend(placed_loads);
         model.load_cases.push(LoadCase { name: lc.name.clone(), loads });
     }
-    Ok((model, placed))
+    Ok((model, Placement { supports: placed, point_loads }))
 }
 
 /// Analyses a triangle-mesh grid as a space frame (see the module docs for the conventions).
@@ -260,8 +289,9 @@ pub fn build_frame_model(mesh: &TriMesh, opts: &StructureOptions) -> Result<(Fra
 /// # Errors
 /// Those of [`build_frame_model`] and [`analyze_frame`].
 pub fn analyze(mesh: &TriMesh, opts: &StructureOptions) -> Result<FrameResult> {
-    let (model, placed) = build_frame_model(mesh, opts)?;
+    let (model, placement) = build_frame_model(mesh, opts)?;
     let mut result = analyze_frame(&model, &opts.buckling)?;
-    result.supports = placed;
+    result.supports = placement.supports;
+    result.point_loads = placement.point_loads;
     Ok(result)
 }

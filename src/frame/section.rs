@@ -182,12 +182,17 @@ impl Section {
     }
 
     /// Parses `H250x120x6x8` / `I250x120x6x8` (h x b x t_web x t_flange), `RHS200x100x8`
-    /// (h x b x t), `SHS150x6`, `CHS168.3x8` (d x t); all millimetres, case-insensitive.
+    /// (h x b x t), `SHS150x6`, `CHS168.3x8` (d x t), all millimetres, case-insensitive; or the
+    /// properties given directly in SI units, `A=..,Iy=..,Iz=..,J=..,Wy=..,Wz=..` (m2, m4, m3;
+    /// `Iy` the strong axis), e.g. `A=3.324e-3,Iy=3.16e-5,Iz=2.31e-6,J=8.9e-8,Wy=2.53e-4,Wz=3.85e-5`.
     ///
     /// # Errors
-    /// [`Error::UnknownName`] for an unknown prefix, [`Error::FrameSection`] for a wrong number of
-    /// dimensions or bad values.
+    /// [`Error::UnknownName`] for an unknown prefix or property, [`Error::FrameSection`] for a wrong
+    /// number of dimensions, a missing property or bad values.
     pub fn parse(text: &str) -> Result<Section> {
+        if text.contains('=') {
+            return Self::parse_given(text);
+        }
         let s = text.trim().to_ascii_uppercase();
         let (prefix, rest) = s.split_at(s.find(|c: char| c.is_ascii_digit() || c == '.').unwrap_or(s.len()));
         let dims: Vec<f64> = rest
@@ -231,7 +236,44 @@ impl Section {
         Ok(section)
     }
 
-    /// A short label, e.g. `H250x120x6x8` (mm), or `given` for direct properties.
+    /// The `A=..,Iy=..,Iz=..,J=..,Wy=..,Wz=..` form of [`Section::parse`].
+    fn parse_given(text: &str) -> Result<Section> {
+        const KEYS: [&str; 6] = ["a", "iy", "iz", "j", "wy", "wz"];
+        let mut values = [None; 6];
+        for kv in text.split(',') {
+            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+            let key = k.trim().to_ascii_lowercase();
+            let slot = KEYS.iter().position(|&name| name == key).ok_or_else(|| Error::UnknownName {
+                kind: "section property".into(),
+                name: k.trim().into(),
+                known: "A, Iy, Iz, J, Wy, Wz (m2, m4, m3)".into(),
+            })?;
+            let value: f64 =
+                v.trim().parse().map_err(|_| section_error(format!("`{text}`: `{kv}` must be key=number (SI)")))?;
+            values[slot] = Some(value);
+        }
+        let get = |i: usize| {
+            values[i].ok_or_else(|| {
+                section_error(format!(
+                    "`{text}`: {} is missing (give A, Iy, Iz, J, Wy and Wz)",
+                    ["A", "Iy", "Iz", "J", "Wy", "Wz"][i]
+                ))
+            })
+        };
+        let section = Section::Given(SectionProperties {
+            area: get(0)?,
+            iy: get(1)?,
+            iz: get(2)?,
+            j: get(3)?,
+            wy: get(4)?,
+            wz: get(5)?,
+        });
+        section.properties()?;
+        Ok(section)
+    }
+
+    /// A short label, e.g. `H250x120x6x8` (mm), or the [`Section::parse`] form of given
+    /// properties.
     pub fn label(&self) -> String {
         let mm = |v: f64| format!("{}", (v * 1e3 * 1e6).round() / 1e6);
         match *self {
@@ -240,7 +282,9 @@ impl Section {
             }
             Section::Rhs { h, b, t } => format!("RHS{}x{}x{}", mm(h), mm(b), mm(t)),
             Section::Chs { d, t } => format!("CHS{}x{}", mm(d), mm(t)),
-            Section::Given(_) => "given".into(),
+            Section::Given(p) => {
+                format!("A={},Iy={},Iz={},J={},Wy={},Wz={}", p.area, p.iy, p.iz, p.j, p.wy, p.wz)
+            }
         }
     }
 }
@@ -285,6 +329,12 @@ mod tests {
         assert_eq!(s, Section::default());
         assert_eq!(s.label(), "H250x120x6x8");
         assert_eq!(Section::parse("CHS168.3x8").unwrap().label(), "CHS168.3x8");
+        let p = Section::default().properties().unwrap();
+        let given = Section::Given(p);
+        assert_eq!(Section::parse(&given.label()).unwrap(), given);
+        let text = "a=3e-3, IY=3e-5,Iz=2e-6,J=9e-8,Wy=2.5e-4,wz=3.8e-5";
+        let read = SectionProperties { area: 3e-3, iy: 3e-5, iz: 2e-6, j: 9e-8, wy: 2.5e-4, wz: 3.8e-5 };
+        assert_eq!(Section::parse(text).unwrap(), Section::Given(read));
     }
 
     #[test]
@@ -298,5 +348,11 @@ mod tests {
         assert!(Section::Rhs { h: 0.2, b: f64::NAN, t: 0.01 }.properties().is_err());
         let given = SectionProperties { area: 1e-3, iy: 1e-6, iz: 1e-6, j: 0.0, wy: 1e-5, wz: 1e-5 };
         assert!(matches!(Section::Given(given).properties(), Err(Error::FrameSection { .. })));
+        let full = "A=3e-3,Iy=3e-5,Iz=2e-6,J=9e-8,Wy=2.5e-4,Wz=3.8e-5";
+        assert!(matches!(Section::parse(&full.replace(",Wz=3.8e-5", "")), Err(Error::FrameSection { .. })));
+        assert!(matches!(Section::parse(&full.replace("J=9e-8", "J=x")), Err(Error::FrameSection { .. })));
+        assert!(matches!(Section::parse(&full.replace("J=9e-8", "J=-1")), Err(Error::FrameSection { .. })));
+        assert!(matches!(Section::parse(&full.replace("J=9e-8", "J=nan")), Err(Error::FrameSection { .. })));
+        assert!(matches!(Section::parse(&full.replace("J=", "K=")), Err(Error::UnknownName { .. })));
     }
 }

@@ -3,8 +3,8 @@
 
 use crate::common::CliResult;
 use shellgrid::frame::{
-    analyze, write_fe_model, BucklingOptions, GridLoadCase, KgTorsion, Material, Section, StructureOptions,
-    SupportKind, SupportSpec,
+    analyze, report_json, write_fe_model, BucklingOptions, GridLoadCase, KgTorsion, Material, PointLoad, Section,
+    StructureOptions, SupportKind, SupportSpec,
 };
 use shellgrid::mesh::Point;
 use shellgrid::{surfaces, Error};
@@ -44,19 +44,30 @@ pub struct StructureArgs {
     /// Support kind: hinged (translations fixed) or fixed (all six DOFs).
     #[arg(long, default_value = "hinged")]
     support_kind: String,
-    /// Largest snap distance of support points, model units (default: the mean member length).
+    /// Largest snap distance of support points and point loads, model units (default: the mean
+    /// member length).
     #[arg(long)]
     support_tolerance: Option<f64>,
-    /// Area load in kN/m2 (global -Z).
+    /// Area load in kN/m2 (global -Z) of the first load case, `area`.
     #[arg(long, default_value_t = 1.0)]
     load: f64,
-    /// Apply the area load to the plan projection instead of the surface area.
+    /// Apply the first case's area load to the plan projection instead of the surface area.
     #[arg(long)]
     plan_load: bool,
-    /// Add the members' self-weight.
+    /// Add the members' self-weight to the first case.
     #[arg(long)]
     self_weight: bool,
-    /// Member section: H<h>x<b>x<tw>x<tf>, RHS<h>x<b>x<t>, SHS<a>x<t>, CHS<d>x<t> (mm).
+    /// Another load case, `NAME:Q[,plan][,self-weight]` (Q kN/m2, global -Z), e.g. `snow:0.8,plan`;
+    /// repeat for more. Every case is analysed on its own.
+    #[arg(long = "load-case", value_name = "SPEC")]
+    load_cases: Vec<String>,
+    /// A point load, `[CASE@]X,Y,Z:FX,FY,FZ[,MX,MY,MZ]`: point in model units, applied at the
+    /// nearest node; forces kN, moments kN m, global axes; CASE a load case name or index (default
+    /// the first), e.g. `snow@12,4.5,3:0,0,-10`; repeat for more.
+    #[arg(long = "point-load", value_name = "SPEC")]
+    point_loads: Vec<String>,
+    /// Member section: H<h>x<b>x<tw>x<tf>, RHS<h>x<b>x<t>, SHS<a>x<t>, CHS<d>x<t> (mm), or the
+    /// properties A=..,Iy=..,Iz=..,J=..,Wy=..,Wz=.. (m2, m4, m3; Iy strong axis).
     #[arg(long, default_value = "H250x120x6x8")]
     section: String,
     /// Material: 6061-T6, S355, or E=..,nu=..,G=..,rho=..,fy=.. (SI).
@@ -71,6 +82,9 @@ pub struct StructureArgs {
     /// Torsional term of the geometric stiffness: omit or polar.
     #[arg(long, default_value = "omit")]
     kg_torsion: String,
+    /// The load case whose axial forces the buckling analysis uses: a name or index.
+    #[arg(long, default_value = "0")]
+    buckling_case: String,
     /// Write the FE model with its results as JSON.
     #[arg(long)]
     pub fe_model: Option<PathBuf>,
@@ -111,34 +125,20 @@ pub fn run(args: Args) -> CliResult {
     if let Some(path) = &args.structure.fe_model {
         write_fe_model(&result, model_unit_m, path)?;
     }
-    let c = &result.cases[0];
     if args.json {
-        let report = serde_json::json!({
-            "nodes": result.n_nodes,
-            "members": result.n_members,
-            "free_dofs": result.n_free_dofs,
-            "mass_kg": result.mass_kg,
-            "strain_energy_J": c.strain_energy_j,
-            "element_energy_J": c.element_energy_j,
-            "energy_relative_difference": c.energy_relative_difference,
-            "equilibrium_residual": c.equilibrium_residual,
-            "max_displacement_m": c.max_displacement_m,
-            "max_displacement_node": c.max_displacement_node,
-            "max_stress_Pa": c.max_stress_pa,
-            "max_utilisation": c.max_utilisation,
-            "max_utilisation_member": c.max_utilisation_member,
-            "applied_resultant": c.applied_resultant,
-            "reaction_resultant": c.reaction_resultant,
-            "supports": result.supports,
-            "buckling": result.buckling.as_ref().map(|b| serde_json::json!({
-                "factors": b.factors, "converged": b.converged, "subdivisions": b.subdivisions,
-                "torsion": b.torsion, "dofs": b.n_dofs, "lanczos_steps": b.lanczos_steps})),
-            "seconds_static": static_seconds,
-            "seconds_with_buckling": buckling_seconds,
-            "model_unit_m": model_unit_m,
-            "section": opts.section.label(),
-            "material": opts.material.name,
-        });
+        // the library's report (every case under `cases`), the first case's figures also at the
+        // top level, and the run's settings and times
+        let mut report = report_json(&result);
+        let first = report["cases"][0].clone();
+        let (fields, top) = (first.as_object().expect("a case is an object"), report.as_object_mut().expect("object"));
+        for (k, v) in fields.iter().filter(|(k, _)| k.as_str() != "name") {
+            top.insert(k.clone(), v.clone());
+        }
+        top.insert("seconds_static".into(), static_seconds.into());
+        top.insert("seconds_with_buckling".into(), buckling_seconds.into());
+        top.insert("model_unit_m".into(), model_unit_m.into());
+        top.insert("section".into(), opts.section.label().into());
+        top.insert("material".into(), opts.material.name.clone().into());
         println!("{}", serde_json::to_string_pretty(&report).expect("a JSON value serialises"));
     } else {
         print!("{}", summary_text(&result));
@@ -171,54 +171,103 @@ impl StructureArgs {
                 })
             }
         };
+        let mut load_cases = vec![GridLoadCase {
+            area_load_kn_m2: self.load,
+            on_plan: self.plan_load,
+            self_weight: self.self_weight,
+            ..Default::default()
+        }];
+        for spec in &self.load_cases {
+            let case = GridLoadCase::parse(spec)?;
+            if load_cases.iter().any(|c| c.name == case.name) {
+                return Err(Error::invalid("load case", format!("`{spec}`: a case named `{}` exists", case.name)));
+            }
+            load_cases.push(case);
+        }
+        for spec in &self.point_loads {
+            let (case, load) = match spec.split_once('@') {
+                Some((case, load)) => (case_index(&load_cases, case, "point load")?, load),
+                None => (0, spec.as_str()),
+            };
+            load_cases[case].point_loads.push(PointLoad::parse(load)?);
+        }
+        let buckling_case = case_index(&load_cases, &self.buckling_case, "buckling case")?;
         let opts = StructureOptions {
             section: Section::parse(&self.section)?,
             material: Material::parse(&self.material)?,
-            load_cases: vec![GridLoadCase {
-                area_load_kn_m2: self.load,
-                on_plan: self.plan_load,
-                self_weight: self.self_weight,
-                ..Default::default()
-            }],
+            load_cases,
             model_unit_m,
             supports,
             support_kind: SupportKind::parse(&self.support_kind)?,
             support_tolerance: self.support_tolerance,
             member_normals: None,
-            buckling: BucklingOptions { modes: self.buckling, subdivisions: self.subdivisions, torsion, case: 0 },
+            buckling: BucklingOptions {
+                modes: self.buckling,
+                subdivisions: self.subdivisions,
+                torsion,
+                case: buckling_case,
+            },
         };
         Ok(opts)
     }
 }
 
-/// The text summary of an analysis (counts, supports, energy, displacement, stress, mass, buckling).
+/// The load case `name_or_index` (a name, else an index) among `cases`.
+fn case_index(cases: &[GridLoadCase], name_or_index: &str, what: &str) -> Result<usize, Error> {
+    let key = name_or_index.trim();
+    cases
+        .iter()
+        .position(|c| c.name == key)
+        .or_else(|| key.parse::<usize>().ok().filter(|&i| i < cases.len()))
+        .ok_or_else(|| {
+            let names: Vec<&str> = cases.iter().map(|c| c.name.as_str()).collect();
+            Error::invalid(what, format!("no load case `{key}`: the cases are {names:?} (or their index)"))
+        })
+}
+
+/// The text summary of an analysis (counts, supports, point loads, then per load case energy,
+/// displacement and stress; mass, buckling).
 pub fn summary_text(result: &shellgrid::frame::FrameResult) -> String {
     use std::fmt::Write as _;
-    let case = &result.cases[0];
     let mut out = String::new();
     let _ = writeln!(out, "nodes {}  members {}  free DOFs {}", result.n_nodes, result.n_members, result.n_free_dofs);
     for s in &result.supports {
         let _ = writeln!(out, "support at node {} (snap distance {:.3} model units)", s.node, s.snap_distance);
     }
-    let _ = writeln!(
-        out,
-        "strain energy U       {:.6e} J (element sum {:.6e} J, rel. diff {:.1e})",
-        case.strain_energy_j, case.element_energy_j, case.energy_relative_difference
-    );
-    let _ = writeln!(out, "equilibrium residual  {:.1e}", case.equilibrium_residual);
-    let _ =
-        writeln!(out, "max displacement      {:.6e} m at node {}", case.max_displacement_m, case.max_displacement_node);
-    let _ = writeln!(
-        out,
-        "max stress            {:.4e} Pa, utilisation {:.4} (member {})",
-        case.max_stress_pa, case.max_utilisation, case.max_utilisation_member
-    );
+    for p in &result.point_loads {
+        let _ = writeln!(
+            out,
+            "point load {} of case {} at node {} (snap distance {:.3} model units)",
+            p.index, result.cases[p.case].name, p.node, p.snap_distance
+        );
+    }
+    for case in &result.cases {
+        if result.cases.len() > 1 {
+            let _ = writeln!(out, "load case `{}`", case.name);
+        }
+        let _ = writeln!(
+            out,
+            "strain energy U       {:.6e} J (element sum {:.6e} J, rel. diff {:.1e})",
+            case.strain_energy_j, case.element_energy_j, case.energy_relative_difference
+        );
+        let _ = writeln!(out, "equilibrium residual  {:.1e}", case.equilibrium_residual);
+        let _ = writeln!(
+            out,
+            "max displacement      {:.6e} m at node {}",
+            case.max_displacement_m, case.max_displacement_node
+        );
+        let _ = writeln!(
+            out,
+            "max stress            {:.4e} Pa, utilisation {:.4} (member {})",
+            case.max_stress_pa, case.max_utilisation, case.max_utilisation_member
+        );
+    }
     let _ = writeln!(out, "mass                  {:.3} kg", result.mass_kg);
     if let Some(b) = &result.buckling {
         let _ = writeln!(
             out,
-            "buckling factors      {:?} ({} subdivisions, converged {})",
-            b.factors, b.subdivisions, b.converged
+            "buckling factors      {:?} (load case `{}`, {} subdivisions, converged {})",
+            b.factors, b.load_case, b.subdivisions, b.converged
         );
     }
     out
