@@ -10,7 +10,7 @@
 /**
  * Bumped on every breaking change of the C ABI; bindings check it at load time.
  */
-#define SG_ABI_VERSION 2
+#define SG_ABI_VERSION 3
 
 /**
  * `SgFlattenParams.mode`: as-rigid-as-possible (default).
@@ -765,8 +765,49 @@ typedef struct SgRemeshReport {
 } SgRemeshReport;
 
 /**
+ * A load case after the first one of `SgStructureParams` (an element of
+ * `SgStructureParams.extra_load_cases`; plain data, no `struct_size`). Named `case 1`, `case 2`, ...
+ * in reports, in array order.
+ */
+typedef struct SgLoadCase {
+  /**
+   * Area load, kN/m2, global -Z.
+   */
+  double load_kn_m2;
+  /**
+   * 1: on the plan projection (snow); 0: on the surface area.
+   */
+  int32_t plan_load;
+  /**
+   * 1: add the members' self-weight; 0: not.
+   */
+  int32_t self_weight;
+} SgLoadCase;
+
+/**
+ * A load at a point, applied at the nearest node within `SgStructureParams.support_tolerance` (an
+ * element of `SgStructureParams.point_loads`; plain data, no `struct_size`).
+ */
+typedef struct SgPointLoad {
+  /**
+   * Where the load acts, model units.
+   */
+  double point[3];
+  /**
+   * `[Fx, Fy, Fz, Mx, My, Mz]`, N and N m, global axes.
+   */
+  double load[6];
+  /**
+   * Its load case: 0 the first, `k` the `extra_load_cases[k - 1]`.
+   */
+  uint32_t load_case;
+} SgPointLoad;
+
+/**
  * Parameters of the structural analysis. Fill with `sg_structure_params_default()` and change
  * what you need. Units: section dimensions mm, everything else SI; support points model units.
+ * The first load case is `load_kn_m2`, `plan_load`, `self_weight`; `extra_load_cases` adds more,
+ * each analysed on its own (results by case index: `sg_frame_analysis_case_result`).
  */
 typedef struct SgStructureParams {
   /**
@@ -840,7 +881,8 @@ typedef struct SgStructureParams {
    */
   size_t n_support_points;
   /**
-   * Largest snap distance, model units; <= 0 means the mean member length (default 0).
+   * Largest snap distance of support points and point loads, model units; <= 0 means the mean
+   * member length (default 0).
    */
   double support_tolerance;
   /**
@@ -855,10 +897,30 @@ typedef struct SgStructureParams {
    * 1: keep the torsional term of Kg with I_p = Iy + Iz; 0: omit it (default).
    */
   int32_t kg_torsion_polar;
+  /**
+   * The load case whose axial forces the buckling analysis uses (default 0, the first).
+   */
+  uint32_t buckling_case;
+  /**
+   * More load cases, `n_extra_load_cases` of them, or NULL (default).
+   */
+  const struct SgLoadCase *extra_load_cases;
+  /**
+   * Number of extra load cases.
+   */
+  size_t n_extra_load_cases;
+  /**
+   * Point loads, `n_point_loads` of them, or NULL (default).
+   */
+  const struct SgPointLoad *point_loads;
+  /**
+   * Number of point loads.
+   */
+  size_t n_point_loads;
 } SgStructureParams;
 
 /**
- * Summary of an analysis (first load case), SI units.
+ * Summary of an analysis (the first load case, or the one asked for), SI units.
  */
 typedef struct SgFrameResult {
   /**
@@ -1469,7 +1531,20 @@ int32_t sg_frame_analysis_new(const double *xyz,
 void sg_frame_analysis_free(struct SgFrameAnalysis *analysis);
 
 /**
- * The summary of an analysis.
+ * The number of load cases of an analysis (`*out_count`).
+ */
+int32_t sg_frame_analysis_case_count(const struct SgFrameAnalysis *analysis, size_t *out_count);
+
+/**
+ * The summary of load case `case_index` (0 = the first; mass and buckling fields as in
+ * `sg_frame_analysis_result`). `SG_ERR_INVALID_ARGUMENT` for a case out of range.
+ */
+int32_t sg_frame_analysis_case_result(const struct SgFrameAnalysis *analysis,
+                                      size_t case_index,
+                                      struct SgFrameResult *out_result);
+
+/**
+ * The summary of an analysis (its first load case).
  */
 int32_t sg_frame_analysis_result(const struct SgFrameAnalysis *analysis,
                                  struct SgFrameResult *out_result);
@@ -1484,6 +1559,15 @@ int32_t sg_frame_analysis_displacements(const struct SgFrameAnalysis *analysis,
                                         size_t *len);
 
 /**
+ * Node displacements of load case `case_index`, as `sg_frame_analysis_displacements`.
+ */
+int32_t sg_frame_analysis_case_displacements(const struct SgFrameAnalysis *analysis,
+                                             size_t case_index,
+                                             double *buf,
+                                             size_t capacity,
+                                             size_t *len);
+
+/**
  * Member end forces of the first load case in local axes, 12 doubles per member
  * `[N, Vy, Vz, T, My, Mz]` at node i then j (N, N m; forces of the nodes on the member, axial
  * tension = the 7th value > 0); members in `sg_frame_analysis_members` order.
@@ -1492,6 +1576,15 @@ int32_t sg_frame_analysis_member_forces(const struct SgFrameAnalysis *analysis,
                                         double *buf,
                                         size_t capacity,
                                         size_t *len);
+
+/**
+ * Member end forces of load case `case_index`, as `sg_frame_analysis_member_forces`.
+ */
+int32_t sg_frame_analysis_case_member_forces(const struct SgFrameAnalysis *analysis,
+                                             size_t case_index,
+                                             double *buf,
+                                             size_t capacity,
+                                             size_t *len);
 
 /**
  * The members' end nodes, 2 indices per member (the mesh's unique edges, sorted).

@@ -133,6 +133,21 @@ int main(void) {
     FIELD(SgStructureParams, buckling_modes);
     FIELD(SgStructureParams, buckling_subdivisions);
     FIELD(SgStructureParams, kg_torsion_polar);
+    FIELD(SgStructureParams, buckling_case);
+    FIELD(SgStructureParams, extra_load_cases);
+    FIELD(SgStructureParams, n_extra_load_cases);
+    FIELD(SgStructureParams, point_loads);
+    FIELD(SgStructureParams, n_point_loads);
+
+    STRUCT(SgLoadCase);
+    FIELD(SgLoadCase, load_kn_m2);
+    FIELD(SgLoadCase, plan_load);
+    FIELD(SgLoadCase, self_weight);
+
+    STRUCT(SgPointLoad);
+    FIELD(SgPointLoad, point);
+    FIELD(SgPointLoad, load);
+    FIELD(SgPointLoad, load_case);
 
     STRUCT(SgFrameResult);
     FIELD(SgFrameResult, struct_size);

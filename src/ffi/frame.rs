@@ -8,8 +8,8 @@ use super::mesh::mesh_from_c;
 use super::status::SG_ERR_INVALID_ARGUMENT;
 use super::{arg, check_struct_size, copy_out, copy_string_out, ffi_boundary, out, slice, FfiError};
 use crate::frame::{
-    analyze, report_json, BucklingOptions, FrameResult, GridLoadCase, KgTorsion, Material, Section, SectionProperties,
-    StructureOptions, SupportKind, SupportSpec,
+    analyze, report_json, BucklingOptions, CaseResult, FrameResult, GridLoadCase, KgTorsion, Material, PointLoad,
+    Section, SectionProperties, StructureOptions, SupportKind, SupportSpec,
 };
 use crate::mesh::Point;
 use std::ffi::c_char;
@@ -23,8 +23,37 @@ pub const SG_SECTION_CHS: i32 = 2;
 /// `SgStructureParams.section_kind`: properties given in `section_properties`.
 pub const SG_SECTION_GIVEN: i32 = 3;
 
+/// A load case after the first one of `SgStructureParams` (an element of
+/// `SgStructureParams.extra_load_cases`; plain data, no `struct_size`). Named `case 1`, `case 2`, ...
+/// in reports, in array order.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct SgLoadCase {
+    /// Area load, kN/m2, global -Z.
+    pub load_kn_m2: f64,
+    /// 1: on the plan projection (snow); 0: on the surface area.
+    pub plan_load: i32,
+    /// 1: add the members' self-weight; 0: not.
+    pub self_weight: i32,
+}
+
+/// A load at a point, applied at the nearest node within `SgStructureParams.support_tolerance` (an
+/// element of `SgStructureParams.point_loads`; plain data, no `struct_size`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct SgPointLoad {
+    /// Where the load acts, model units.
+    pub point: [f64; 3],
+    /// `[Fx, Fy, Fz, Mx, My, Mz]`, N and N m, global axes.
+    pub load: [f64; 6],
+    /// Its load case: 0 the first, `k` the `extra_load_cases[k - 1]`.
+    pub load_case: u32,
+}
+
 /// Parameters of the structural analysis. Fill with `sg_structure_params_default()` and change
 /// what you need. Units: section dimensions mm, everything else SI; support points model units.
+/// The first load case is `load_kn_m2`, `plan_load`, `self_weight`; `extra_load_cases` adds more,
+/// each analysed on its own (results by case index: `sg_frame_analysis_case_result`).
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
 pub struct SgStructureParams {
@@ -64,7 +93,8 @@ pub struct SgStructureParams {
     pub support_points: *const f64,
     /// Number of support points.
     pub n_support_points: usize,
-    /// Largest snap distance, model units; <= 0 means the mean member length (default 0).
+    /// Largest snap distance of support points and point loads, model units; <= 0 means the mean
+    /// member length (default 0).
     pub support_tolerance: f64,
     /// Buckling modes to compute (default 0 = none).
     pub buckling_modes: u32,
@@ -72,6 +102,16 @@ pub struct SgStructureParams {
     pub buckling_subdivisions: u32,
     /// 1: keep the torsional term of Kg with I_p = Iy + Iz; 0: omit it (default).
     pub kg_torsion_polar: i32,
+    /// The load case whose axial forces the buckling analysis uses (default 0, the first).
+    pub buckling_case: u32,
+    /// More load cases, `n_extra_load_cases` of them, or NULL (default).
+    pub extra_load_cases: *const SgLoadCase,
+    /// Number of extra load cases.
+    pub n_extra_load_cases: usize,
+    /// Point loads, `n_point_loads` of them, or NULL (default).
+    pub point_loads: *const SgPointLoad,
+    /// Number of point loads.
+    pub n_point_loads: usize,
 }
 
 /// The default structural parameters (H250x120x6x8, 6061-T6, 1 kN/m2, auto:6 hinged, m).
@@ -100,6 +140,11 @@ pub extern "C" fn sg_structure_params_default() -> SgStructureParams {
         buckling_modes: 0,
         buckling_subdivisions: 2,
         kg_torsion_polar: 0,
+        buckling_case: 0,
+        extra_load_cases: std::ptr::null(),
+        n_extra_load_cases: 0,
+        point_loads: std::ptr::null(),
+        n_point_loads: 0,
     }
 }
 
@@ -111,10 +156,47 @@ fn flag(value: i32, name: &str) -> Result<bool, FfiError> {
     }
 }
 
+/// The load cases of C parameters: the first from the scalar fields, then the extra ones, with the
+/// point loads sorted into their cases.
+///
+/// # Safety
+/// As [`structure_options_from_c`].
+unsafe fn load_cases_from_c(p: &SgStructureParams) -> Result<Vec<GridLoadCase>, FfiError> {
+    let mut cases = vec![GridLoadCase {
+        area_load_kn_m2: p.load_kn_m2,
+        on_plan: flag(p.plan_load, "params.plan_load")?,
+        self_weight: flag(p.self_weight, "params.self_weight")?,
+        ..Default::default()
+    }];
+    let extra = slice(p.extra_load_cases, p.n_extra_load_cases, "params.extra_load_cases")?;
+    for (k, c) in extra.iter().enumerate() {
+        cases.push(GridLoadCase {
+            name: format!("case {}", k + 1),
+            area_load_kn_m2: c.load_kn_m2,
+            on_plan: flag(c.plan_load, &format!("params.extra_load_cases[{k}].plan_load"))?,
+            self_weight: flag(c.self_weight, &format!("params.extra_load_cases[{k}].self_weight"))?,
+            ..Default::default()
+        });
+    }
+    let points = slice(p.point_loads, p.n_point_loads, "params.point_loads")?;
+    let n_cases = cases.len();
+    for (i, l) in points.iter().enumerate() {
+        let case = cases.get_mut(l.load_case as usize).ok_or_else(|| {
+            FfiError::new(
+                SG_ERR_INVALID_ARGUMENT,
+                format!("`params.point_loads[{i}].load_case` is {}, but there are {n_cases} load cases", l.load_case),
+            )
+        })?;
+        case.point_loads.push(PointLoad { point: l.point, load: l.load });
+    }
+    Ok(cases)
+}
+
 /// Converts C parameters to [`StructureOptions`] (validating struct size, flags and kinds).
 ///
 /// # Safety
-/// `p.support_points` must point to `3 * p.n_support_points` doubles when not NULL.
+/// `p.support_points` must point to `3 * p.n_support_points` doubles when not NULL, and the load
+/// arrays to their counts of elements.
 pub(crate) unsafe fn structure_options_from_c(p: &SgStructureParams) -> Result<StructureOptions, FfiError> {
     check_struct_size::<SgStructureParams>(p.struct_size, "params")?;
     let d = p.section_dims.map(|v| v * 1e-3);
@@ -156,12 +238,7 @@ pub(crate) unsafe fn structure_options_from_c(p: &SgStructureParams) -> Result<S
     Ok(StructureOptions {
         section,
         material,
-        load_cases: vec![GridLoadCase {
-            area_load_kn_m2: p.load_kn_m2,
-            on_plan: flag(p.plan_load, "params.plan_load")?,
-            self_weight: flag(p.self_weight, "params.self_weight")?,
-            ..Default::default()
-        }],
+        load_cases: load_cases_from_c(p)?,
         model_unit_m: p.model_unit_m,
         supports,
         support_kind: if flag(p.support_fixed, "params.support_fixed")? {
@@ -179,7 +256,7 @@ pub(crate) unsafe fn structure_options_from_c(p: &SgStructureParams) -> Result<S
             } else {
                 KgTorsion::Omit
             },
-            case: 0,
+            case: p.buckling_case as usize,
         },
     })
 }
@@ -193,7 +270,7 @@ pub const SG_BUCKLING_PARTIAL: i32 = 2;
 /// `SgFrameResult.buckling_status`: no compression anywhere, so no positive buckling factor.
 pub const SG_BUCKLING_NONE_POSITIVE: i32 = 3;
 
-/// Summary of an analysis (first load case), SI units.
+/// Summary of an analysis (the first load case, or the one asked for), SI units.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default)]
 pub struct SgFrameResult {
@@ -237,9 +314,13 @@ pub extern "C" fn sg_frame_result_default() -> SgFrameResult {
     SgFrameResult { struct_size: std::mem::size_of::<SgFrameResult>() as u32, ..Default::default() }
 }
 
-/// Fills a C summary from a result, keeping the caller's `struct_size`.
+/// Fills a C summary from a result (its first load case), keeping the caller's `struct_size`.
 pub(crate) fn frame_result_to_c(r: &FrameResult, struct_size: u32) -> SgFrameResult {
-    let c = &r.cases[0];
+    case_result_to_c(r, &r.cases[0], struct_size)
+}
+
+/// Fills a C summary from the load case `c` of `r`.
+fn case_result_to_c(r: &FrameResult, c: &CaseResult, struct_size: u32) -> SgFrameResult {
     let buckling_status = match &r.buckling {
         None => SG_BUCKLING_NOT_REQUESTED,
         Some(b) if b.factors.is_empty() && b.converged => SG_BUCKLING_NONE_POSITIVE,
@@ -339,7 +420,44 @@ pub unsafe extern "C" fn sg_frame_analysis_free(analysis: *mut SgFrameAnalysis) 
     }
 }
 
-/// The summary of an analysis.
+/// The load case `index` of an analysis.
+fn case_of(h: &SgFrameAnalysis, index: usize) -> Result<&CaseResult, FfiError> {
+    h.result.cases.get(index).ok_or_else(|| {
+        FfiError::new(
+            SG_ERR_INVALID_ARGUMENT,
+            format!("load case {index} is out of range: the analysis has {} load cases", h.result.cases.len()),
+        )
+    })
+}
+
+/// The number of load cases of an analysis (`*out_count`).
+#[no_mangle]
+pub unsafe extern "C" fn sg_frame_analysis_case_count(analysis: *const SgFrameAnalysis, out_count: *mut usize) -> i32 {
+    ffi_boundary!({
+        let h = arg(analysis, "analysis")?;
+        *out(out_count, "out_count")? = h.result.cases.len();
+        Ok(())
+    })
+}
+
+/// The summary of load case `case_index` (0 = the first; mass and buckling fields as in
+/// `sg_frame_analysis_result`). `SG_ERR_INVALID_ARGUMENT` for a case out of range.
+#[no_mangle]
+pub unsafe extern "C" fn sg_frame_analysis_case_result(
+    analysis: *const SgFrameAnalysis,
+    case_index: usize,
+    out_result: *mut SgFrameResult,
+) -> i32 {
+    ffi_boundary!({
+        let h = arg(analysis, "analysis")?;
+        let o = out(out_result, "out_result")?;
+        check_struct_size::<SgFrameResult>(o.struct_size, "out_result")?;
+        *o = case_result_to_c(&h.result, case_of(h, case_index)?, o.struct_size);
+        Ok(())
+    })
+}
+
+/// The summary of an analysis (its first load case).
 #[no_mangle]
 pub unsafe extern "C" fn sg_frame_analysis_result(
     analysis: *const SgFrameAnalysis,
@@ -363,9 +481,21 @@ pub unsafe extern "C" fn sg_frame_analysis_displacements(
     capacity: usize,
     len: *mut usize,
 ) -> i32 {
+    sg_frame_analysis_case_displacements(analysis, 0, buf, capacity, len)
+}
+
+/// Node displacements of load case `case_index`, as `sg_frame_analysis_displacements`.
+#[no_mangle]
+pub unsafe extern "C" fn sg_frame_analysis_case_displacements(
+    analysis: *const SgFrameAnalysis,
+    case_index: usize,
+    buf: *mut f64,
+    capacity: usize,
+    len: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let h = arg(analysis, "analysis")?;
-        let flat: Vec<f64> = h.result.cases[0].displacements.iter().flatten().copied().collect();
+        let flat: Vec<f64> = case_of(h, case_index)?.displacements.iter().flatten().copied().collect();
         copy_out(&flat, buf, capacity, len, "buf")
     })
 }
@@ -380,9 +510,21 @@ pub unsafe extern "C" fn sg_frame_analysis_member_forces(
     capacity: usize,
     len: *mut usize,
 ) -> i32 {
+    sg_frame_analysis_case_member_forces(analysis, 0, buf, capacity, len)
+}
+
+/// Member end forces of load case `case_index`, as `sg_frame_analysis_member_forces`.
+#[no_mangle]
+pub unsafe extern "C" fn sg_frame_analysis_case_member_forces(
+    analysis: *const SgFrameAnalysis,
+    case_index: usize,
+    buf: *mut f64,
+    capacity: usize,
+    len: *mut usize,
+) -> i32 {
     ffi_boundary!({
         let h = arg(analysis, "analysis")?;
-        let flat: Vec<f64> = h.result.cases[0].member_forces.iter().flatten().copied().collect();
+        let flat: Vec<f64> = case_of(h, case_index)?.member_forces.iter().flatten().copied().collect();
         copy_out(&flat, buf, capacity, len, "buf")
     })
 }

@@ -28,7 +28,7 @@ use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// Bumped on every breaking change of the C ABI; bindings check it at load time.
-pub const SG_ABI_VERSION: u32 = 2;
+pub const SG_ABI_VERSION: u32 = 3;
 
 /// An error on its way to the C caller: status code and message.
 #[derive(Debug, Clone)]

@@ -90,26 +90,90 @@ namespace ShellGrid
         /// <exception cref="ShellGridException">Mechanisms, supports off the grid, bad sections or materials.</exception>
         public SgFrameResult Analyze(SgStructureParams structure, double[] supportPoints = null)
         {
+            SgFrameResult result = NativeMethods.sg_frame_result_default();
+            WithArrays(ref structure, supportPoints, null, null, (ref SgStructureParams s) =>
+                ShellGridLibrary.Check(NativeMethods.sg_grid_analyze(handle, ref s, ref result, IntPtr.Zero)));
+            return result;
+        }
+
+        /// <summary>
+        /// Like <see cref="Analyze"/>, one summary per load case: the first (<c>load_kn_m2</c>, <c>plan_load</c>,
+        /// <c>self_weight</c> of <paramref name="structure"/>), then <paramref name="extraLoadCases"/>, with each of
+        /// <paramref name="pointLoads"/> in its case (<c>load_case</c>). The array fields of
+        /// <paramref name="structure"/> are ignored.
+        /// </summary>
+        /// <exception cref="ShellGridException">As <see cref="Analyze"/>; a point load's case out of range or its
+        /// point farther than the snap tolerance from every node.</exception>
+        public SgFrameResult[] AnalyzeCases(SgStructureParams structure, double[] supportPoints = null,
+            SgLoadCase[] extraLoadCases = null, SgPointLoad[] pointLoads = null)
+        {
+            SgFrameResult[] results = null;
+            WithArrays(ref structure, supportPoints, extraLoadCases, pointLoads, (ref SgStructureParams s) =>
+            {
+                SgFrameResult first = NativeMethods.sg_frame_result_default();
+                IntPtr analysis;
+                ShellGridLibrary.Check(NativeMethods.sg_grid_analyze_keep(handle, ref s, ref first, out analysis));
+                try
+                {
+                    UIntPtr count;
+                    ShellGridLibrary.Check(NativeMethods.sg_frame_analysis_case_count(analysis, out count));
+                    results = new SgFrameResult[(int)count];
+                    for (int k = 0; k < results.Length; k++)
+                    {
+                        results[k] = NativeMethods.sg_frame_result_default();
+                        ShellGridLibrary.Check(NativeMethods.sg_frame_analysis_case_result(analysis, (UIntPtr)k, ref results[k]));
+                    }
+                }
+                finally
+                {
+                    NativeMethods.sg_frame_analysis_free(analysis);
+                }
+            });
+            return results;
+        }
+
+        private delegate void StructureCall(ref SgStructureParams structure);
+
+        /// <summary>Pins the arrays, points <paramref name="structure"/>'s array fields at them (NULL when absent) and
+        /// runs <paramref name="call"/>.</summary>
+        private static void WithArrays(ref SgStructureParams structure, double[] supportPoints, SgLoadCase[] cases,
+            SgPointLoad[] pointLoads, StructureCall call)
+        {
             if (supportPoints != null)
             {
                 Mesh.CheckTriples(supportPoints, "supportPoints");
             }
-            SgFrameResult result = NativeMethods.sg_frame_result_default();
-            GCHandle pin = supportPoints != null ? GCHandle.Alloc(supportPoints, GCHandleType.Pinned) : default(GCHandle);
+            var pins = new GCHandle[3];
             try
             {
-                structure.support_points = supportPoints != null ? pin.AddrOfPinnedObject() : IntPtr.Zero;
+                Array[] arrays = { supportPoints, cases, pointLoads };
+                var addresses = new IntPtr[3];
+                for (int i = 0; i < 3; i++)
+                {
+                    if (arrays[i] != null)
+                    {
+                        pins[i] = GCHandle.Alloc(arrays[i], GCHandleType.Pinned);
+                        addresses[i] = pins[i].AddrOfPinnedObject();
+                    }
+                }
+                structure.support_points = addresses[0];
                 structure.n_support_points = (UIntPtr)(supportPoints != null ? supportPoints.Length / 3 : 0);
-                ShellGridLibrary.Check(NativeMethods.sg_grid_analyze(handle, ref structure, ref result, IntPtr.Zero));
+                structure.extra_load_cases = addresses[1];
+                structure.n_extra_load_cases = (UIntPtr)(cases != null ? cases.Length : 0);
+                structure.point_loads = addresses[2];
+                structure.n_point_loads = (UIntPtr)(pointLoads != null ? pointLoads.Length : 0);
+                call(ref structure);
             }
             finally
             {
-                if (pin.IsAllocated)
+                foreach (GCHandle pin in pins)
                 {
-                    pin.Free();
+                    if (pin.IsAllocated)
+                    {
+                        pin.Free();
+                    }
                 }
             }
-            return result;
         }
 
         /// <summary>Frees the grid.</summary>

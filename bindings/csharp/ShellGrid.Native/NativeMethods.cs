@@ -15,7 +15,7 @@ namespace ShellGrid.Native
         internal const string Library = "shellgrid";
 
         /// <summary>SG_ABI_VERSION of the header these declarations mirror.</summary>
-        internal const uint ExpectedAbiVersion = 2;
+        internal const uint ExpectedAbiVersion = 3;
 
         /// <summary>The loaded library's ABI version (checked equal to ExpectedAbiVersion).</summary>
         internal static readonly uint LoadedAbiVersion;
@@ -113,6 +113,11 @@ namespace ShellGrid.Native
         internal static extern int sg_grid_analyze(
             GridHandle grid, ref SgStructureParams structure, ref SgFrameResult result, IntPtr out_analysis);
 
+        /// <summary><c>sg_grid_analyze</c> keeping the <c>SgFrameAnalysis*</c> (free it with sg_frame_analysis_free).</summary>
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl, EntryPoint = "sg_grid_analyze")]
+        internal static extern int sg_grid_analyze_keep(
+            GridHandle grid, ref SgStructureParams structure, ref SgFrameResult result, out IntPtr out_analysis);
+
         // ---- frame ----
 
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
@@ -120,6 +125,15 @@ namespace ShellGrid.Native
 
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern SgFrameResult sg_frame_result_default();
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern void sg_frame_analysis_free(IntPtr analysis);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_frame_analysis_case_count(IntPtr analysis, out UIntPtr count);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern int sg_frame_analysis_case_result(IntPtr analysis, UIntPtr caseIndex, ref SgFrameResult result);
 
         // ---- problem / optimize ----
 

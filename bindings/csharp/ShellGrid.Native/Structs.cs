@@ -262,6 +262,64 @@ namespace ShellGrid.Native
         public uint buckling_subdivisions;
         /// <summary>1: keep the torsional term of Kg with I_p = Iy + Iz; 0: omit it (default).</summary>
         public int kg_torsion_polar;
+        /// <summary>The load case whose axial forces the buckling analysis uses (default 0, the first).</summary>
+        public uint buckling_case;
+        /// <summary>More load cases (<c>SgLoadCase*</c>), <c>n_extra_load_cases</c> of them, or NULL (default).</summary>
+        public IntPtr extra_load_cases;
+        /// <summary>Number of extra load cases.</summary>
+        public UIntPtr n_extra_load_cases;
+        /// <summary>Point loads (<c>SgPointLoad*</c>), <c>n_point_loads</c> of them, or NULL (default).</summary>
+        public IntPtr point_loads;
+        /// <summary>Number of point loads.</summary>
+        public UIntPtr n_point_loads;
+    }
+
+    /// <summary>C <c>SgLoadCase</c>: a load case after the first one of <c>SgStructureParams</c> (plain data, no struct_size).</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct SgLoadCase
+    {
+        /// <summary>Area load, kN/m2, global -Z.</summary>
+        public double load_kn_m2;
+        /// <summary>1: on the plan projection (snow); 0: on the surface area.</summary>
+        public int plan_load;
+        /// <summary>1: add the members' self-weight; 0: not.</summary>
+        public int self_weight;
+    }
+
+    /// <summary>C <c>SgPointLoad</c>: a load at a point, applied at the nearest node (plain data, no struct_size).</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public unsafe struct SgPointLoad
+    {
+        /// <summary>Where the load acts, model units.</summary>
+        public fixed double point[3];
+        /// <summary>[Fx, Fy, Fz, Mx, My, Mz], N and N m, global axes.</summary>
+        public fixed double load[6];
+        /// <summary>Its load case: 0 the first, k the extra_load_cases[k - 1].</summary>
+        public uint load_case;
+
+        /// <summary>A point load at <paramref name="point"/> (3 values, model units) with <paramref name="load"/>
+        /// (3 forces in N, or 6 components with the moments in N m) in load case <paramref name="loadCase"/>.</summary>
+        public static SgPointLoad Create(double[] point, double[] load, uint loadCase = 0)
+        {
+            if (point == null || point.Length != 3)
+            {
+                throw new ArgumentException("a point load's point takes 3 coordinates", "point");
+            }
+            if (load == null || (load.Length != 3 && load.Length != 6))
+            {
+                throw new ArgumentException("a point load takes 3 forces or 6 components", "load");
+            }
+            var p = new SgPointLoad { load_case = loadCase };
+            for (int i = 0; i < 3; i++)
+            {
+                p.point[i] = point[i];
+            }
+            for (int i = 0; i < load.Length; i++)
+            {
+                p.load[i] = load[i];
+            }
+            return p;
+        }
     }
 
     /// <summary>C <c>SgFrameResult</c>: Summary of a space-frame analysis, filled by <c>sg_grid_analyze</c>.</summary>

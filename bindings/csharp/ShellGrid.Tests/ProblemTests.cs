@@ -216,6 +216,23 @@ namespace ShellGrid.Tests
                 SgStructureParams bad = Grid.DefaultStructure();
                 bad.youngs_modulus = -1;
                 Check.Throws<ShellGridException>(() => g.Analyze(bad), "negative E");
+
+                // several load cases and a point load (20 kN down, 1 mm off an interior node)
+                int node = Array.IndexOf(flags, NodeFlag.Interior);
+                double[] at = { nodes[3 * node] + 1.0, nodes[3 * node + 1], nodes[3 * node + 2] };
+                var cases = new[] { new SgLoadCase { load_kn_m2 = 2.0 }, new SgLoadCase { load_kn_m2 = 0.0 } };
+                var point = new[] { SgPointLoad.Create(at, new double[] { 0, 0, -2e4 }, 2) };
+                SgFrameResult[] all = g.AnalyzeCases(Grid.DefaultStructure(), null, cases, point);
+                Check.Equal(3, all.Length, "three load cases");
+                Check.Close(r.strain_energy_j, all[0].strain_energy_j, 1e-15, "the first case");
+                Check.Close(4 * r.strain_energy_j, all[1].strain_energy_j, 1e-9, "twice the area load");
+                Check.True(all[2].strain_energy_j > 0 && all[2].equilibrium_residual < 1e-8, "the point load alone");
+                var twice = new[] { SgPointLoad.Create(at, new double[] { 0, 0, -4e4, 0, 0, 0 }, 1) };
+                SgFrameResult[] doubled = g.AnalyzeCases(Grid.DefaultStructure(), null, new[] { cases[1] }, twice);
+                Check.Close(4 * all[2].strain_energy_j, doubled[1].strain_energy_j, 1e-9, "U ~ point load^2");
+                Check.Throws<ShellGridException>(() => g.AnalyzeCases(Grid.DefaultStructure(), null, null, point),
+                    "point load in a missing case");
+                Check.Throws<ArgumentException>(() => SgPointLoad.Create(at, new double[] { 0, 0 }), "two components");
             }
             Check.Throws<ObjectDisposedException>(() => { var unused = g.Nodes; }, "disposed grid");
         }

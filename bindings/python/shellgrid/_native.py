@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Callable, Optional, Sequence
 
 #: The C ABI version this binding was written for (``SG_ABI_VERSION`` in ``include/shellgrid.h``).
-ABI_VERSION = 2
+ABI_VERSION = 3
 
 #: Environment variable naming the shared library file to load (takes precedence over every other place).
 LIBRARY_ENV = "SHELLGRID_LIB"

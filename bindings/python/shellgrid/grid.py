@@ -81,6 +81,26 @@ class SgGridMetrics(ctypes.Structure):
     ]
 
 
+class SgLoadCase(ctypes.Structure):
+    """Mirror of the C ``SgLoadCase`` (an extra load case: area load kN/m2, plan and self-weight flags)."""
+
+    _fields_ = [
+        ("load_kn_m2", ctypes.c_double),
+        ("plan_load", ctypes.c_int32),
+        ("self_weight", ctypes.c_int32),
+    ]
+
+
+class SgPointLoad(ctypes.Structure):
+    """Mirror of the C ``SgPointLoad`` (point in model units, ``[Fx, Fy, Fz, Mx, My, Mz]`` in N and N m, case)."""
+
+    _fields_ = [
+        ("point", ctypes.c_double * 3),
+        ("load", ctypes.c_double * 6),
+        ("load_case", ctypes.c_uint32),
+    ]
+
+
 class SgStructureParams(ctypes.Structure):
     """Mirror of the C ``SgStructureParams`` (section dims mm, everything else SI, support points model units)."""
 
@@ -106,6 +126,11 @@ class SgStructureParams(ctypes.Structure):
         ("buckling_modes", ctypes.c_uint32),
         ("buckling_subdivisions", ctypes.c_uint32),
         ("kg_torsion_polar", ctypes.c_int32),
+        ("buckling_case", ctypes.c_uint32),
+        ("extra_load_cases", ctypes.POINTER(SgLoadCase)),
+        ("n_extra_load_cases", ctypes.c_size_t),
+        ("point_loads", ctypes.POINTER(SgPointLoad)),
+        ("n_point_loads", ctypes.c_size_t),
     ]
 
 
@@ -149,7 +174,12 @@ _native.register("sg_frame_result_default", SgFrameResult, [])
 _native.register(
     "sg_grid_analyze",
     ctypes.c_int32,
-    [_grid_p, ctypes.POINTER(SgStructureParams), ctypes.POINTER(SgFrameResult), ctypes.c_void_p],
+    [_grid_p, ctypes.POINTER(SgStructureParams), ctypes.POINTER(SgFrameResult), ctypes.POINTER(ctypes.c_void_p)],
+)
+_native.register("sg_frame_analysis_free", None, [ctypes.c_void_p])
+_native.register("sg_frame_analysis_case_count", ctypes.c_int32, [ctypes.c_void_p, _size_p])
+_native.register(
+    "sg_frame_analysis_case_result", ctypes.c_int32, [ctypes.c_void_p, ctypes.c_size_t, ctypes.POINTER(SgFrameResult)]
 )
 
 
@@ -223,19 +253,38 @@ def _count_copy(fn_name: str, grid, width: int, dtype, ctype):
 
 def structure_params(**structure) -> tuple:
     """An ``SgStructureParams`` from the library defaults with ``structure``'s keywords (the C field names)
-    applied; ``support_points`` is an ``(n, 3)`` array in model units. Returns ``(params, keep_alive)``.
+    applied; ``support_points`` is an ``(n, 3)`` array in model units; ``extra_load_cases`` a list of
+    ``(load_kn_m2, plan_load, self_weight)``; ``point_loads`` a list of ``(point, load, load_case)`` (model
+    units; ``[Fx, Fy, Fz, Mx, My, Mz]`` in N and N m; 0 the first case). Returns ``(params, keep_alive)``.
 
     Raises TypeError for an unknown keyword, ValueError for a wrongly sized array.
     """
     params = _native.checked_default("sg_structure_params_default", SgStructureParams)
-    keep = None
-    names = {f[0] for f in SgStructureParams._fields_} - {"struct_size", "support_points", "n_support_points"}
+    keep = []
+    arrays = {"support_points", "n_support_points", "extra_load_cases", "n_extra_load_cases", "point_loads",
+              "n_point_loads"}
+    names = {f[0] for f in SgStructureParams._fields_} - {"struct_size"} - arrays
     for key, value in structure.items():
         if key == "support_points":
             pts = np.ascontiguousarray(np.asarray(value, dtype=np.float64).reshape(-1, 3))
-            keep = pts
+            keep.append(pts)
             params.support_points = pts.ctypes.data_as(_native.c_double_p)
             params.n_support_points = pts.shape[0]
+        elif key == "extra_load_cases":
+            cases = (SgLoadCase * len(value))(*[SgLoadCase(float(q), int(plan), int(sw)) for q, plan, sw in value])
+            keep.append(cases)
+            params.extra_load_cases = ctypes.cast(cases, ctypes.POINTER(SgLoadCase))
+            params.n_extra_load_cases = len(value)
+        elif key == "point_loads":
+            loads = (SgPointLoad * len(value))()
+            for item, (point, load, case) in zip(loads, value):
+                point, load = [float(v) for v in point], [float(v) for v in load]
+                if len(point) != 3 or len(load) != 6:
+                    raise ValueError(f"a point load takes 3 coordinates and 6 components, got {len(point)} and {len(load)}")
+                item.point[:], item.load[:], item.load_case = point, load, int(case)
+            keep.append(loads)
+            params.point_loads = ctypes.cast(loads, ctypes.POINTER(SgPointLoad))
+            params.n_point_loads = len(value)
         elif key in ("section_dims", "section_properties"):
             target = getattr(params, key)
             values = [float(v) for v in value]
@@ -246,7 +295,8 @@ def structure_params(**structure) -> tuple:
         elif key in names:
             setattr(params, key, value)
         else:
-            raise TypeError(f"unknown structure parameter {key!r}; known: {sorted(names | {'support_points'})}")
+            known = sorted(names | {"support_points", "extra_load_cases", "point_loads"})
+            raise TypeError(f"unknown structure parameter {key!r}; known: {known}")
     return params, keep
 
 
@@ -302,3 +352,22 @@ class Grid(_native.Handle):
         result = _native.checked_default("sg_frame_result_default", SgFrameResult)
         _native.call("sg_grid_analyze", self, ctypes.byref(params), ctypes.byref(result), None)
         return _plain(result, FrameResult)
+
+    def analyze_cases(self, **structure) -> list:
+        """Like :meth:`analyze`, one :class:`FrameResult` per load case: the first (``load_kn_m2``,
+        ``plan_load``, ``self_weight``), then those of ``extra_load_cases``, with the ``point_loads`` in theirs.
+        """
+        params, _keep_alive = structure_params(**structure)
+        result = _native.checked_default("sg_frame_result_default", SgFrameResult)
+        analysis = ctypes.c_void_p()
+        _native.call("sg_grid_analyze", self, ctypes.byref(params), ctypes.byref(result), ctypes.byref(analysis))
+        try:
+            count = ctypes.c_size_t()
+            _native.call("sg_frame_analysis_case_count", analysis, ctypes.byref(count))
+            cases = []
+            for k in range(count.value):
+                _native.call("sg_frame_analysis_case_result", analysis, k, ctypes.byref(result))
+                cases.append(_plain(result, FrameResult))
+            return cases
+        finally:
+            _native.lib().sg_frame_analysis_free(analysis)

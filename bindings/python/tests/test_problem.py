@@ -283,6 +283,29 @@ def test_grid_analysis(case):
             g.analyze(youngs_modulus=-1.0)
 
 
+def test_grid_analysis_load_cases_and_point_loads(case):
+    with case.decode(CASE) as g:
+        node = int(np.flatnonzero(g.node_flags == 0)[0])  # an interior node
+        point = g.nodes[node] + [1.0, 0.0, 0.0]  # 1 mm off it
+        area, doubled, pointed = g.analyze_cases(
+            extra_load_cases=[(2.0, 0, 0), (0.0, 0, 0)],
+            point_loads=[(point, [0, 0, -2e4, 0, 0, 0], 2)],
+        )
+        plain = g.analyze()  # the first case is the plain analysis
+        assert (area.strain_energy_j, area.max_displacement_m) == (plain.strain_energy_j, plain.max_displacement_m)
+        assert doubled.strain_energy_j == pytest.approx(4 * area.strain_energy_j, rel=1e-9)
+        assert pointed.strain_energy_j > 0 and pointed.equilibrium_residual < 1e-8
+        # twice the point load: four times the energy
+        (_, twice) = g.analyze_cases(extra_load_cases=[(0.0, 0, 0)], point_loads=[(point, [0, 0, -4e4, 0, 0, 0], 1)])
+        assert twice.strain_energy_j == pytest.approx(4 * pointed.strain_energy_j, rel=1e-9)
+        with pytest.raises(ShellgridError, match="load_case"):
+            g.analyze_cases(point_loads=[(point, [0, 0, -1, 0, 0, 0], 1)])  # no case 1
+        with pytest.raises(ShellgridError, match="snap tolerance"):
+            g.analyze_cases(point_loads=[(point + [0, 0, 1e5], [0, 0, -1, 0, 0, 0], 0)])
+        with pytest.raises(ValueError, match="6 components"):
+            g.analyze_cases(point_loads=[(point, [0, 0, -1], 0)])
+
+
 def test_grid_outlives_its_problem(repo_root):
     p = Problem.from_file(repo_root / "examples" / "case_study.json")
     g = p.decode(CASE)
