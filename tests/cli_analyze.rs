@@ -27,6 +27,9 @@ fn analyze_builtin_reports_json_and_exports_the_fe_model() {
     assert!(u > 0.0 && report["equilibrium_residual"].as_f64().unwrap() < 1e-9);
     assert_eq!(report["supports"].as_array().unwrap().len(), 6);
     assert_eq!(report["buckling"]["factors"].as_array().unwrap().len(), 2);
+    // solver statistics: the factor's values and the factorisation's operation count
+    let (nnz, flops) = (report["factor_nnz"].as_u64().unwrap(), report["factor_flops"].as_u64().unwrap());
+    assert!(nnz > 6 * report["free_dofs"].as_u64().unwrap() && flops > nnz, "{nnz} {flops}");
     let model: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&fe).unwrap()).unwrap();
     assert_eq!(model["format"], "shellgrid-fe-model");
     assert_eq!(model["nodes"].as_array().unwrap().len() as u64, report["nodes"].as_u64().unwrap());
@@ -49,6 +52,7 @@ fn analyze_builtin_reports_json_and_exports_the_fe_model() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let from_obj: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!((from_obj["strain_energy_J"].as_f64().unwrap() - u).abs() <= 1e-12 * u);
+    assert_eq!(from_obj["factor_flops"].as_u64(), Some(flops));
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -130,6 +130,8 @@ pub fn report_json(result: &FrameResult) -> Value {
         "nodes": result.n_nodes,
         "members": result.n_members,
         "free_dofs": result.n_free_dofs,
+        "factor_nnz": result.factor_nnz,
+        "factor_flops": result.factor_flops,
         "mass_kg": result.mass_kg,
         "strain_energy_J": result.strain_energy_j(),
         "cases": cases,

@@ -130,6 +130,10 @@ pub struct FrameResult {
     pub n_members: usize,
     /// Free DOFs of the static model.
     pub n_free_dofs: usize,
+    /// Stored values of the Cholesky factor (the dense supernode blocks).
+    pub factor_nnz: usize,
+    /// Floating-point operations of the numeric factorisation ([`PreparedFrame::factor_flops`]).
+    pub factor_flops: u64,
     /// Total member mass, kg.
     pub mass_kg: f64,
     /// Static results per load case.
@@ -177,6 +181,8 @@ pub fn analyze_frame(model: &FrameModel, buckling: &BucklingOptions) -> Result<F
         n_nodes: model.nodes.len(),
         n_members: model.members.len(),
         n_free_dofs: prepared.n_free_dofs(),
+        factor_nnz: prepared.factor_nnz(),
+        factor_flops: prepared.factor_flops(),
         mass_kg: model.mass_kg()?,
         cases,
         buckling,

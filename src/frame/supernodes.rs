@@ -117,6 +117,21 @@ impl Supernodes {
         self.val_ptr[self.val_ptr.len() - 1]
     }
 
+    /// Floating-point operations of the numeric factorisation on this structure: the sum over the
+    /// columns of `c^2`, `c` the column's entries in `L` with the diagonal (its square root, `c - 1`
+    /// divisions and `(c - 1) c / 2` multiply-adds on the columns after it: exactly `c^2`, a
+    /// multiply-add counting two). The explicit zeros of relaxed supernodes count, as they are
+    /// computed (George & Liu, *Computer solution of large sparse positive definite systems*, 1981,
+    /// for the count).
+    pub fn flops(&self) -> u64 {
+        (0..self.n_supernodes())
+            .map(|s| {
+                let (columns, below) = (self.begin[s + 1] - self.begin[s], self.row_ptr[s + 1] - self.row_ptr[s]);
+                (1..=columns).map(|k| ((k + below) as u64).pow(2)).sum::<u64>()
+            })
+            .sum()
+    }
+
     /// The structure of one of faer's (supernodal) symbolic factorisations: tests build theirs on
     /// general matrices with it.
     #[cfg(test)]
@@ -333,5 +348,42 @@ mod tests {
             assert!(relaxed.n_supernodes() < fundamental.n_supernodes(), "relaxation merges");
             assert!(relaxed.len_val() > fundamental.len_val(), "with explicit zeros");
         }
+    }
+
+    /// The operation count is the sum of the squared column counts of `L`, found here by plain
+    /// symbolic elimination of the DOF pattern (each column's rows passed on to its parent, the
+    /// first of them); relaxation only adds explicit zeros to it.
+    #[test]
+    fn flops_sum_the_squared_column_counts_of_the_factor() {
+        let s = crate::surfaces::builtin_cached("case-study").unwrap();
+        let opts = StructureOptions {
+            model_unit_m: s.model_unit_m,
+            supports: SupportSpec::Points(s.supports.clone()),
+            ..Default::default()
+        };
+        let (model, _) = build_frame_model(&s.mesh, &opts).unwrap();
+        let elements = model.elements().unwrap();
+        let dofs = DofMap::new(model.nodes.len(), &model.supports, &elements);
+        let pattern = Pattern::new(&dofs, &elements);
+        let mut below: Vec<std::collections::BTreeSet<usize>> = (0..pattern.n)
+            .map(|j| {
+                pattern.row_idx[pattern.col_ptr[j]..pattern.col_ptr[j + 1]].iter().copied().filter(|&r| r > j).collect()
+            })
+            .collect();
+        let mut expected = 0u64;
+        for j in 0..pattern.n {
+            let rows = std::mem::take(&mut below[j]);
+            expected += (rows.len() as u64 + 1).pow(2);
+            if let Some(&parent) = rows.first() {
+                below[parent].extend(rows.into_iter().skip(1));
+            }
+        }
+        let fundamental = Supernodes::analyse_with(&dofs, &[]);
+        assert_eq!(fundamental.flops(), expected);
+        let relaxed = Supernodes::analyse(&dofs);
+        assert!(relaxed.flops() > expected && relaxed.flops() < expected * 11 / 10, "{}", relaxed.flops());
+        // a dense block of n columns: n (n + 1) (2n + 1) / 6
+        let dense = Supernodes { n: 7, begin: vec![0, 7], row_ptr: vec![0, 0], row_idx: vec![], val_ptr: vec![0, 49] };
+        assert_eq!(dense.flops(), 7 * 8 * 15 / 6);
     }
 }

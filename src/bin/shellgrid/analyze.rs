@@ -230,7 +230,15 @@ fn case_index(cases: &[GridLoadCase], name_or_index: &str, what: &str) -> Result
 pub fn summary_text(result: &shellgrid::frame::FrameResult) -> String {
     use std::fmt::Write as _;
     let mut out = String::new();
-    let _ = writeln!(out, "nodes {}  members {}  free DOFs {}", result.n_nodes, result.n_members, result.n_free_dofs);
+    let _ = writeln!(
+        out,
+        "nodes {}  members {}  free DOFs {}  factor {} values, {:.1} Mflop",
+        result.n_nodes,
+        result.n_members,
+        result.n_free_dofs,
+        result.factor_nnz,
+        result.factor_flops as f64 * 1e-6
+    );
     for s in &result.supports {
         let _ = writeln!(out, "support at node {} (snap distance {:.3} model units)", s.node, s.snap_distance);
     }
