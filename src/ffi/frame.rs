@@ -463,13 +463,7 @@ pub unsafe extern "C" fn sg_frame_analysis_result(
     analysis: *const SgFrameAnalysis,
     out_result: *mut SgFrameResult,
 ) -> i32 {
-    ffi_boundary!({
-        let h = arg(analysis, "analysis")?;
-        let o = out(out_result, "out_result")?;
-        check_struct_size::<SgFrameResult>(o.struct_size, "out_result")?;
-        *o = frame_result_to_c(&h.result, o.struct_size);
-        Ok(())
-    })
+    sg_frame_analysis_case_result(analysis, 0, out_result)
 }
 
 /// Node displacements of the first load case, 6 doubles per node `[ux, uy, uz, rx, ry, rz]`
