@@ -121,8 +121,7 @@ impl Supernodes {
     /// columns of `c^2`, `c` the column's entries in `L` with the diagonal (its square root, `c - 1`
     /// divisions and `(c - 1) c / 2` multiply-adds on the columns after it: exactly `c^2`, a
     /// multiply-add counting two). The explicit zeros of relaxed supernodes count, as they are
-    /// computed (George & Liu, *Computer solution of large sparse positive definite systems*, 1981,
-    /// for the count).
+    /// computed.
     pub fn flops(&self) -> u64 {
         (0..self.n_supernodes())
             .map(|s| {
