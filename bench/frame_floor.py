@@ -83,6 +83,7 @@ def cholesky_flops(adj, width, order):
 
 
 def metis_flops(adj, width):
+    """The fewest operations of METIS nested dissection orders of the node graph (three seeds)."""
     import pymetis
 
     xadj, adjncy = [0], []
@@ -90,12 +91,8 @@ def metis_flops(adj, width):
         adjncy.extend(sorted(s))
         xadj.append(len(adjncy))
     graph = pymetis.CSRAdjacency(xadj, adjncy)
-    best = None
-    for seed in range(3):
-        perm, _ = pymetis.nested_dissection(adjacency=graph, options=pymetis.Options(seed=seed))
-        flops = cholesky_flops(adj, width, list(perm))
-        best = flops if best is None else min(best, flops)
-    return best
+    orders = (pymetis.nested_dissection(adjacency=graph, options=pymetis.Options(seed=seed))[0] for seed in range(3))
+    return min(cholesky_flops(adj, width, list(perm)) for perm in orders)
 
 
 def main():

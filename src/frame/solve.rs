@@ -190,11 +190,6 @@ impl Factor {
     pub fn nnz(&self) -> usize {
         self.l_values.len()
     }
-
-    /// Floating-point operations of the numeric factorisation ([`Supernodes::flops`]).
-    pub fn flops(&self) -> u64 {
-        self.symbolic.flops()
-    }
 }
 
 /// The reaction at a supported node, global axes: `[Fx, Fy, Fz, Mx, My, Mz]` (N, N m).
@@ -368,7 +363,7 @@ impl PreparedFrame {
     /// Floating-point operations of one numeric factorisation (the sum of the factor's squared
     /// column counts, explicit zeros of relaxed supernodes included).
     pub fn factor_flops(&self) -> u64 {
-        self.factor.flops()
+        self.factor.symbolic.flops()
     }
 
     /// Solves `K u = f` in place, with up to three steps of iterative refinement (residual from the
